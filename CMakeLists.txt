@@ -1,0 +1,106 @@
+cmake_minimum_required(VERSION 3.16)
+project(hairl LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+# CI turns warnings into errors (HAIRL_WERROR=ON); local builds stay lenient.
+option(HAIRL_WERROR "Treat warnings as errors" OFF)
+if(HAIRL_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp std_msgs std_srvs sensor_msgs geometry_msgs rosgraph_msgs
+  tf2 tf2_ros tf2_msgs rosbag message_generation)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+
+add_message_files(FILES Observation.msg Action.msg)
+add_service_files(FILES Reset.srv Step.srv GetInfo.srv)
+generate_messages(DEPENDENCIES std_msgs)
+
+# Downstream catkin packages get MuJoCo's and Eigen's paths through catkin.
+get_target_property(mujoco_INCLUDE_DIRS mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(mujoco_LIBRARIES mujoco::mujoco IMPORTED_LOCATION_NONE)
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES hairl_core
+  CATKIN_DEPENDS roscpp std_msgs std_srvs sensor_msgs geometry_msgs
+                 rosgraph_msgs tf2_ros message_runtime
+  DEPENDS mujoco EIGEN3)
+
+# The ROS-free core: tasks and simulation.
+add_library(hairl_core
+  src/core/random.cpp
+  src/sim/model.cpp
+  src/sim/env.cpp
+  src/sim/env_batch.cpp
+  src/sim/tasks/tasks.cpp
+  src/sim/tasks/planar_walker.cpp
+  src/sim/tasks/hopper.cpp
+  src/sim/tasks/walker2d.cpp
+  src/sim/tasks/ant.cpp)
+target_include_directories(hairl_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(hairl_core PUBLIC mujoco::mujoco Eigen3::Eigen)
+
+# Nodes: translation between ROS and the core, nothing more.
+add_executable(sim_node src/nodes/sim_node.cpp)
+target_include_directories(sim_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(sim_node hairl_core ${catkin_LIBRARIES})
+add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
+
+# Benchmarks (make bench).
+add_executable(hairl_bench src/tools/hairl_bench.cpp)
+target_link_libraries(hairl_bench hairl_core)
+add_executable(hairl_bench_ros src/tools/hairl_bench_ros.cpp)
+target_include_directories(hairl_bench_ros PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(hairl_bench_ros ${catkin_LIBRARIES})
+add_dependencies(hairl_bench_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+# A scripted demo of the simulator node (make run).
+add_executable(sim_demo src/tools/sim_demo.cpp)
+target_include_directories(sim_demo PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(sim_demo ${catkin_LIBRARIES})
+add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
+
+install(TARGETS hairl_core sim_node hairl_bench hairl_bench_ros sim_demo
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/hairl/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config models
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(GTest REQUIRED)
+  # Where the optional reference data lives (tests skip when it is absent).
+  # The repository is symlinked into the workspace: resolve the link first.
+  get_filename_component(hairl_repo "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  set(HAIRL_REFERENCE_DIR "${hairl_repo}/../shared/reference"
+      CACHE PATH "Reference data (gym models, HierAIRL demos)")
+  set(test_definitions
+    HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+    HAIRL_REFERENCE_DIR="${HAIRL_REFERENCE_DIR}")
+
+  catkin_add_gtest(test_sim
+    test/unit/test_random.cpp
+    test/unit/test_models.cpp
+    test/unit/test_tasks.cpp
+    test/unit/test_env.cpp
+    test/unit/main.cpp)
+  target_link_libraries(test_sim hairl_core)
+  target_compile_definitions(test_sim PRIVATE ${test_definitions})
+
+  add_rostest_gtest(test_sim_node test/ros/sim_node.test
+    test/ros/test_sim_node.cpp)
+  target_include_directories(test_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_sim_node ${catkin_LIBRARIES})
+  add_dependencies(test_sim_node sim_node ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest(test/ros/sim_node_realtime.test DEPENDENCIES test_sim_node)
+endif()

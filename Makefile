@@ -1,0 +1,27 @@
+# hairl's entry points. Each target installs what is missing and builds first.
+#   make run     the main job (today: the simulator with a scripted demo)
+#   make test    every test (library gtests and node rostests)
+#   make bench   the benchmarks
+#   make format  clang-format over every C++ file
+SHELL := /bin/bash
+
+.PHONY: all setup build test run bench format
+all: build
+
+setup:
+	@bash scripts/setup.sh
+
+build: setup
+	@bash scripts/build.sh
+
+test: build
+	@bash scripts/test.sh
+
+run: build
+	@bash scripts/run.sh
+
+bench: build
+	@bash bench/sim_bench.sh
+
+format:
+	@clang-format -i $$(git ls-files '*.cpp' '*.h')

@@ -1,0 +1,66 @@
+// The Task interface: what turns a MuJoCo model into an RL environment.
+//
+// A task is stateless: it reads the simulation and says what the agent sees,
+// what it earns and when the episode ends. A new robot is one Task subclass in
+// src/sim/tasks/ plus one model in models/, registered in make_task().
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hairl/core/random.h"
+
+namespace hairl {
+
+struct StepOutcome {
+  double reward = 0.0;
+  bool terminated = false;
+};
+
+class Task {
+ public:
+  virtual ~Task() = default;
+
+  virtual std::string name() const = 0;
+  // File name of the task's model in the package's models/ folder.
+  virtual std::string model_file() const = 0;
+  // Physics steps per environment step.
+  virtual int frame_skip() const = 0;
+  // Steps after which an episode is truncated (a time limit, not a failure).
+  virtual int horizon() const { return 1000; }
+  // Whether cfrc_ext must be computed after the physics steps.
+  virtual bool needs_contact_forces() const { return false; }
+
+  // Throws std::invalid_argument when the model cannot serve this task
+  // (wrong number of joints or actuators, missing bodies).
+  virtual void check_model(const mjModel& model) const = 0;
+  virtual int observation_size(const mjModel& model) const = 0;
+
+  // Turns the model's initial state (already in `data`) into a random start.
+  virtual void randomize_initial_state(const mjModel& model, mjData& data,
+                                       Rng& rng) const = 0;
+  virtual void observe(const mjModel& model, const mjData& data,
+                       double* observation) const = 0;
+  // The quantity the reward measures progress of, read before the physics
+  // steps and passed back to outcome() (for locomotion, the x position).
+  virtual double progress(const mjModel& model, const mjData& data) const = 0;
+  virtual StepOutcome outcome(const mjModel& model, const mjData& data,
+                              double progress_before, const double* action,
+                              double dt) const = 0;
+};
+
+struct TaskOptions {
+  // Ant: append clip(cfrc_ext, -1, 1) to the observation and charge its cost.
+  bool contact_forces = false;
+};
+
+// The tasks this package knows, by name ("hopper", "walker2d", "ant").
+// Throws std::invalid_argument naming the known tasks for any other name.
+std::unique_ptr<Task> make_task(const std::string& name,
+                                const TaskOptions& options = {});
+std::vector<std::string> task_names();
+
+}  // namespace hairl

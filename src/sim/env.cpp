@@ -1,0 +1,89 @@
+#include "hairl/sim/env.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace hairl {
+
+Env::Env(ModelPtr model, std::shared_ptr<const Task> task, uint64_t seed)
+    : model_(std::move(model)), task_(std::move(task)), rng_(seed) {
+  task_->check_model(*model_);
+  data_ = mj_makeData(model_.get());
+  if (data_ == nullptr) throw std::runtime_error("mj_makeData failed");
+  dt_ = model_->opt.timestep * task_->frame_skip();
+  observation_.setZero(task_->observation_size(*model_));
+  // Until reset() there is no episode to step.
+  last_.truncated = true;
+}
+
+Env::~Env() {
+  if (data_ != nullptr) mj_deleteData(data_);
+}
+
+const Eigen::VectorXd& Env::reset(uint64_t seed) {
+  rng_.reseed(seed);
+  return reset();
+}
+
+const Eigen::VectorXd& Env::reset() {
+  mj_resetData(model_.get(), data_);
+  task_->randomize_initial_state(*model_, *data_, rng_);
+  mj_forward(model_.get(), data_);
+  if (task_->needs_contact_forces()) mj_rnePostConstraint(model_.get(), data_);
+  task_->observe(*model_, *data_, observation_.data());
+  step_ = 0;
+  ++episode_;
+  last_ = EnvStep();
+  return observation_;
+}
+
+void Env::check_action(const Eigen::Ref<const Eigen::VectorXd>& action) const {
+  if (action.size() != model_->nu) {
+    std::string names;
+    for (const auto& name : actuator_names(*model_)) {
+      names += (names.empty() ? "" : ", ") + name;
+    }
+    throw std::invalid_argument(
+        "action has " + std::to_string(action.size()) + " values; " +
+        task_->name() + " expects " + std::to_string(model_->nu) + " (" +
+        names + ")");
+  }
+  for (int i = 0; i < action.size(); ++i) {
+    if (!std::isfinite(action[i])) {
+      throw std::invalid_argument("action[" + std::to_string(i) + "] is " +
+                                  std::to_string(action[i]) +
+                                  "; expected a finite number");
+    }
+  }
+}
+
+EnvStep Env::step(const Eigen::Ref<const Eigen::VectorXd>& action) {
+  check_action(action);
+  if (last_.done()) {
+    throw std::logic_error(
+        episode_ == 0 ? "no episode started: reset first"
+                      : std::string("episode ") + std::to_string(episode_) +
+                            " has ended (" +
+                            (last_.terminated ? "terminated" : "truncated") +
+                            "): reset first");
+  }
+  const double before = task_->progress(*model_, *data_);
+  // Written unclipped, as gym does: the actuators' ctrlrange clamps it.
+  for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = action[i];
+  for (int k = 0; k < task_->frame_skip(); ++k) mj_step(model_.get(), data_);
+  if (task_->needs_contact_forces()) mj_rnePostConstraint(model_.get(), data_);
+
+  const StepOutcome outcome =
+      task_->outcome(*model_, *data_, before, action.data(), dt_);
+  task_->observe(*model_, *data_, observation_.data());
+  ++step_;
+  ++total_steps_;
+  last_.reward = outcome.reward;
+  last_.terminated = outcome.terminated;
+  last_.truncated = !outcome.terminated && step_ >= task_->horizon();
+  return last_;
+}
+
+}  // namespace hairl

@@ -1,0 +1,57 @@
+#include "hairl/sim/env_batch.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace hairl {
+
+EnvBatch::EnvBatch(ModelPtr model, std::shared_ptr<const Task> task, int count,
+                   uint64_t seed) {
+  if (count < 1) {
+    throw std::invalid_argument("an environment batch needs at least 1 "
+                                "environment, got " +
+                                std::to_string(count));
+  }
+  for (int i = 0; i < count; ++i) {
+    envs_.push_back(std::make_unique<Env>(model, task, derive_seed(seed, i)));
+  }
+  observations_.setZero(count, observation_size());
+  last_.rewards.setZero(count);
+  last_.terminated.assign(count, false);
+  last_.truncated.assign(count, false);
+  last_.final_observations.setZero(count, observation_size());
+}
+
+const RowMatrix& EnvBatch::reset() {
+  for (int i = 0; i < size(); ++i) observations_.row(i) = envs_[i]->reset();
+  return observations_;
+}
+
+const BatchStep& EnvBatch::step(const Eigen::Ref<const RowMatrix>& actions) {
+  if (actions.rows() != size() || actions.cols() != action_size()) {
+    throw std::invalid_argument(
+        "batch actions are " + std::to_string(actions.rows()) + " x " +
+        std::to_string(actions.cols()) + "; expected " +
+        std::to_string(size()) + " x " + std::to_string(action_size()) +
+        " (one row per environment)");
+  }
+  for (int i = 0; i < size(); ++i) {
+    envs_[i]->check_action(actions.row(i).transpose());
+  }
+  for (int i = 0; i < size(); ++i) {
+    Env& env = *envs_[i];
+    if (env.episode_done()) env.reset();  // a batch never idles
+    const EnvStep result = env.step(actions.row(i).transpose());
+    last_.rewards[i] = result.reward;
+    last_.terminated[i] = result.terminated;
+    last_.truncated[i] = result.truncated;
+    if (result.done()) {
+      last_.final_observations.row(i) = env.observation();
+      env.reset();
+    }
+    observations_.row(i) = env.observation();
+  }
+  return last_;
+}
+
+}  // namespace hairl

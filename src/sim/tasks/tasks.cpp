@@ -1,0 +1,41 @@
+#include "tasks.h"
+
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+namespace hairl {
+
+namespace {
+using Factory = std::function<std::unique_ptr<Task>(const TaskOptions&)>;
+
+// One line per task.
+const std::map<std::string, Factory>& registry() {
+  static const std::map<std::string, Factory> factories = {
+      {"ant", make_ant},
+      {"hopper", make_hopper},
+      {"walker2d", make_walker2d},
+  };
+  return factories;
+}
+}  // namespace
+
+std::vector<std::string> task_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : registry()) names.push_back(entry.first);
+  return names;
+}
+
+std::unique_ptr<Task> make_task(const std::string& name,
+                                const TaskOptions& options) {
+  const auto found = registry().find(name);
+  if (found == registry().end()) {
+    std::string known;
+    for (const auto& n : task_names()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown task '" + name + "'; expected one of: " +
+                                known);
+  }
+  return found->second(options);
+}
+
+}  // namespace hairl

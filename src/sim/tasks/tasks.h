@@ -1,0 +1,14 @@
+// The factories of the tasks in this folder, gathered by make_task().
+#pragma once
+
+#include <memory>
+
+#include "hairl/sim/task.h"
+
+namespace hairl {
+
+std::unique_ptr<Task> make_hopper(const TaskOptions& options);
+std::unique_ptr<Task> make_walker2d(const TaskOptions& options);
+std::unique_ptr<Task> make_ant(const TaskOptions& options);
+
+}  // namespace hairl

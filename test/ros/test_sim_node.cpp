@@ -1,0 +1,277 @@
+// rostest probe of a running sim_node (see sim_node.test and
+// sim_node_realtime.test): services, topics, tf, bad input.
+#include <gtest/gtest.h>
+#include <hairl/Action.h>
+#include <hairl/GetInfo.h>
+#include <hairl/Observation.h>
+#include <hairl/Reset.h>
+#include <hairl/Step.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/JointState.h>
+#include <std_srvs/SetBool.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <mutex>
+
+namespace {
+
+const std::string kSim = "/sim_node";
+
+// Waits in wall time (simulated time may stand still) until `done` holds.
+bool wait_for(const std::function<bool()>& done, double seconds = 10.0) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (ros::WallTime::now() < deadline) {
+    if (done()) return true;
+    ros::WallDuration(0.005).sleep();
+  }
+  return done();
+}
+
+hairl::Action action_of(std::vector<double> values) {
+  hairl::Action a;
+  a.action = std::move(values);
+  a.option = -1;
+  return a;
+}
+
+// Keeps the latest message of a topic.
+template <typename Msg>
+struct Latest {
+  Latest(ros::NodeHandle& nh, const std::string& topic) {
+    sub = nh.subscribe<Msg>(topic, 100, [this](const typename Msg::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex);
+      msg = m;
+      ++count;
+    });
+  }
+  typename Msg::ConstPtr get() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return msg;
+  }
+  std::mutex mutex;
+  typename Msg::ConstPtr msg;
+  std::atomic<int> count{0};
+  ros::Subscriber sub;
+};
+
+class SimNodeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(ros::service::waitForService(kSim + "/get_info", ros::Duration(20)));
+  }
+  ros::NodeHandle nh;
+};
+
+using Lockstep = SimNodeTest;
+using Realtime = SimNodeTest;
+
+TEST_F(Lockstep, InfoDescribesTheHopper) {
+  hairl::GetInfo info;
+  ASSERT_TRUE(ros::service::call(kSim + "/get_info", info));
+  EXPECT_EQ(info.response.task, "hopper");
+  EXPECT_EQ(info.response.observation_dim, 11u);
+  EXPECT_EQ(info.response.action_dim, 3u);
+  EXPECT_EQ(info.response.joint_names,
+            (std::vector<std::string>{"rootx", "rootz", "rooty", "thigh_joint",
+                                      "leg_joint", "foot_joint"}));
+  EXPECT_EQ(info.response.actuator_names.size(), 3u);
+  EXPECT_NEAR(info.response.dt, 0.008, 1e-12);
+  EXPECT_EQ(info.response.horizon, 1000u);
+  EXPECT_EQ(info.response.mode, "lockstep");
+  EXPECT_EQ(info.response.action_low, (std::vector<double>{-1, -1, -1}));
+}
+
+TEST_F(Lockstep, ResetThenStepThroughTheService) {
+  hairl::Reset reset;
+  reset.request.use_seed = true;
+  reset.request.seed = 4;
+  ASSERT_TRUE(ros::service::call(kSim + "/reset", reset));
+  ASSERT_TRUE(reset.response.success);
+  const hairl::Observation first = reset.response.observation;
+  EXPECT_EQ(first.step, 0u);
+  EXPECT_EQ(first.observation.size(), 11u);
+  EXPECT_NEAR(first.observation[0], 1.25, 0.01);  // torso height
+
+  hairl::Step step;
+  step.request.action = action_of({0.1, 0.2, -0.3});
+  ASSERT_TRUE(ros::service::call(kSim + "/step", step));
+  ASSERT_TRUE(step.response.success) << step.response.message;
+  EXPECT_EQ(step.response.observation.step, 1u);
+  EXPECT_EQ(step.response.observation.episode, first.episode);
+  EXPECT_EQ(step.response.observation.observation.size(), 11u);
+  EXPECT_GT(step.response.observation.header.stamp, first.header.stamp);
+  EXPECT_NEAR(step.response.observation.episode_time, 0.008, 1e-12);
+
+  // The same seed gives the same first observation.
+  hairl::Reset again = reset;
+  ASSERT_TRUE(ros::service::call(kSim + "/reset", again));
+  EXPECT_EQ(again.response.observation.observation, first.observation);
+  EXPECT_EQ(again.response.observation.episode, first.episode + 1);
+}
+
+TEST_F(Lockstep, BadActionsAreRefusedAndTheNodeStillSteps) {
+  hairl::Reset reset;
+  ASSERT_TRUE(ros::service::call(kSim + "/reset", reset));
+  hairl::Step wrong_length;
+  wrong_length.request.action = action_of({0.1, 0.2});
+  ASSERT_TRUE(ros::service::call(kSim + "/step", wrong_length));
+  EXPECT_FALSE(wrong_length.response.success);
+  EXPECT_NE(wrong_length.response.message.find("expects 3"), std::string::npos)
+      << wrong_length.response.message;
+
+  hairl::Step nan_action;
+  nan_action.request.action = action_of({0.1, std::nan(""), 0.0});
+  ASSERT_TRUE(ros::service::call(kSim + "/step", nan_action));
+  EXPECT_FALSE(nan_action.response.success);
+  EXPECT_NE(nan_action.response.message.find("action[1]"), std::string::npos)
+      << nan_action.response.message;
+
+  // Bad actions on the topic are refused too; the episode did not move.
+  ros::Publisher pub = nh.advertise<hairl::Action>("action", 10);
+  ASSERT_TRUE(wait_for([&] { return pub.getNumSubscribers() > 0; }));
+  pub.publish(action_of({1, 2, 3, 4}));
+
+  hairl::Step good;
+  good.request.action = action_of({0, 0, 0});
+  ASSERT_TRUE(ros::service::call(kSim + "/step", good));
+  EXPECT_TRUE(good.response.success) << good.response.message;
+  EXPECT_EQ(good.response.observation.step, 1u);
+}
+
+TEST_F(Lockstep, TopicsCarryObservationsJointStatesAndTf) {
+  Latest<hairl::Observation> observation(nh, "observation");
+  Latest<sensor_msgs::JointState> joints(nh, "joint_states");
+  tf2_ros::Buffer tf_buffer;
+  tf2_ros::TransformListener listener(tf_buffer);
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  // The observation topic is latched: a new subscriber gets the current one.
+  ASSERT_TRUE(wait_for([&] { return observation.count > 0; }));
+  ros::Publisher pub = nh.advertise<hairl::Action>("action", 10);
+  ASSERT_TRUE(wait_for([&] {
+    return pub.getNumSubscribers() > 0 && joints.sub.getNumPublishers() > 0;
+  }));
+
+  // Lockstep over topics: each action gives the next observation.
+  for (int k = 0; k < 5; ++k) {
+    const auto before = observation.get();
+    pub.publish(action_of({0.0, 0.0, 0.0}));
+    ASSERT_TRUE(wait_for([&] { return observation.get() != before; }));
+    const auto after = observation.get();
+    EXPECT_EQ(after->observation.size(), 11u);
+    if (!after->terminated && !after->truncated && after->step > 0) {
+      EXPECT_EQ(after->step, before->step + 1);
+    }
+  }
+  ASSERT_TRUE(wait_for([&] { return joints.count > 0; }));
+  const auto js = joints.get();
+  EXPECT_EQ(js->name.size(), 6u);
+  EXPECT_EQ(js->position.size(), 6u);
+  EXPECT_EQ(js->velocity.size(), 6u);
+  EXPECT_EQ(js->effort.size(), 6u);
+
+  ASSERT_TRUE(wait_for([&] { return tf_buffer.canTransform("world", "torso", ros::Time(0)); }));
+  const auto torso = tf_buffer.lookupTransform("world", "torso", ros::Time(0));
+  EXPECT_NEAR(torso.transform.translation.z, 1.25, 0.1);
+  EXPECT_TRUE(tf_buffer.canTransform("world", "foot", ros::Time(0)));
+}
+
+TEST_F(Lockstep, PauseRefusesSteps) {
+  std_srvs::SetBool pause;
+  pause.request.data = true;
+  ASSERT_TRUE(ros::service::call(kSim + "/pause", pause));
+  hairl::Step step;
+  step.request.action = action_of({0, 0, 0});
+  ASSERT_TRUE(ros::service::call(kSim + "/step", step));
+  EXPECT_FALSE(step.response.success);
+  EXPECT_NE(step.response.message.find("paused"), std::string::npos);
+  pause.request.data = false;
+  ASSERT_TRUE(ros::service::call(kSim + "/pause", pause));
+  ASSERT_TRUE(ros::service::call(kSim + "/step", step));
+  EXPECT_TRUE(step.response.success) << step.response.message;
+}
+
+TEST_F(Lockstep, EpisodesRestartAutomaticallyAfterTheEnd) {
+  hairl::Reset reset;
+  ASSERT_TRUE(ros::service::call(kSim + "/reset", reset));
+  ros::ServiceClient step = nh.serviceClient<hairl::Step>(kSim + "/step", true);
+  hairl::Step srv;
+  srv.request.action = action_of({1, 1, 1});  // falls over quickly
+  for (int t = 0; t < 1000; ++t) {
+    ASSERT_TRUE(step.call(srv));
+    ASSERT_TRUE(srv.response.success) << srv.response.message;
+    if (srv.response.observation.terminated) break;
+  }
+  ASSERT_TRUE(srv.response.observation.terminated);
+  const uint64_t ended = srv.response.observation.episode;
+  ASSERT_TRUE(step.call(srv));
+  EXPECT_EQ(srv.response.observation.episode, ended + 1);
+  EXPECT_EQ(srv.response.observation.step, 1u);
+}
+
+TEST_F(Lockstep, BadModelPathFailsAtStartWithMujocosError) {
+  FILE* out = popen(
+      "rosrun hairl sim_node __name:=bad_model_sim _model:=/nonexistent/robot.xml "
+      "2>&1",
+      "r");
+  ASSERT_NE(out, nullptr);
+  std::string text;
+  char buffer[512];
+  while (fgets(buffer, sizeof(buffer), out)) text += buffer;
+  const int status = pclose(out);
+  EXPECT_NE(status, 0);
+  EXPECT_NE(text.find("cannot load MuJoCo model '/nonexistent/robot.xml'"),
+            std::string::npos)
+      << text;
+}
+
+TEST_F(Realtime, StepsOnItsOwnAndPublishesAMonotonicClock) {
+  Latest<hairl::Observation> observation(nh, "observation");
+  std::mutex mutex;
+  std::vector<ros::Time> clocks;
+  ros::Subscriber clock_sub = nh.subscribe<rosgraph_msgs::Clock>(
+      "/clock", 1000, [&](const rosgraph_msgs::Clock::ConstPtr& c) {
+        std::lock_guard<std::mutex> lock(mutex);
+        clocks.push_back(c->clock);
+      });
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  // Unbounded real-time factor: thousands of steps, and episodes ending and
+  // restarting on their own under zero torque.
+  ASSERT_TRUE(wait_for([&] { return observation.count > 2000; }, 30.0));
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    ASSERT_GT(clocks.size(), 100u);
+    for (size_t i = 1; i < clocks.size(); ++i) {
+      ASSERT_GT(clocks[i], clocks[i - 1]) << "clock went back at " << i;
+    }
+  }
+  const auto latest = observation.get();
+  EXPECT_GT(latest->episode, 1u);
+
+  hairl::Step step;
+  step.request.action = action_of({0, 0, 0});
+  ASSERT_TRUE(ros::service::call(kSim + "/step", step));
+  EXPECT_FALSE(step.response.success);
+  EXPECT_NE(step.response.message.find("realtime"), std::string::npos);
+
+  hairl::GetInfo info;
+  ASSERT_TRUE(ros::service::call(kSim + "/get_info", info));
+  EXPECT_EQ(info.response.mode, "realtime");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_sim_node");
+  ros::NodeHandle keep_alive;
+  return RUN_ALL_TESTS();
+}
