@@ -80,8 +80,10 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(GTest REQUIRED)
   # Where the optional reference data lives (tests skip when it is absent).
-  # The repository is symlinked into the workspace: resolve the link first.
-  get_filename_component(hairl_repo "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  # The workspace links to the repository's files: resolve one to find it.
+  get_filename_component(hairl_package_xml
+    "${CMAKE_CURRENT_SOURCE_DIR}/package.xml" REALPATH)
+  get_filename_component(hairl_repo "${hairl_package_xml}" DIRECTORY)
   set(HAIRL_REFERENCE_DIR "${hairl_repo}/../shared/reference"
       CACHE PATH "Reference data (gym models, HierAIRL demos)")
   set(test_definitions

@@ -12,6 +12,7 @@ for task in ${TASKS:-hopper walker2d ant}; do
   roslaunch -p "$port" hairl sim.launch task:="$task" use_sim_time:=false \
     > "$ROS_HOME/run_$task.log" 2>&1 &
   launch=$!
+  until rosparam get /run_id > /dev/null 2>&1; do sleep 0.2; done
   rosrun hairl sim_demo || { kill -INT $launch; wait $launch || true; tail -n 30 "$ROS_HOME/run_$task.log"; exit 1; }
   kill -INT $launch
   wait $launch || true

@@ -19,7 +19,8 @@ double unit_interval(uint64_t bits) { return (bits >> 11) * 0x1.0p-53; }
 }  // namespace
 
 uint64_t derive_seed(uint64_t seed, uint64_t index) {
-  return splitmix64(splitmix64(seed) ^ splitmix64(index + 0x632be59bd9b4e019ULL));
+  return splitmix64(splitmix64(seed) ^
+                    splitmix64(index + 0x632be59bd9b4e019ULL));
 }
 
 void Rng::reseed(uint64_t seed) {

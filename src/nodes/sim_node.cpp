@@ -2,6 +2,9 @@
 //
 // Lockstep mode steps once per Action message or ~step call; realtime mode
 // steps on its own clock at any real-time factor, holding the latest action.
+// In lockstep, an Action whose header stamp is set must carry the stamp of
+// the current observation (a policy copies the header): stale ones are
+// dropped. An unstamped Action (rostopic pub, a joystick) always applies.
 // All simulation lives in hairl::Env; this file only translates.
 #include <geometry_msgs/TransformStamped.h>
 #include <hairl/Action.h>
@@ -104,7 +107,8 @@ class SimNode {
 
     observation_pub_ = nh.advertise<hairl::Observation>("observation", 10,
                                                         /*latch=*/true);
-    joint_state_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+    joint_state_pub_ =
+        nh.advertise<sensor_msgs::JointState>("joint_states", 10);
     if (publish_clock_) {
       clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     }
@@ -197,6 +201,7 @@ class SimNode {
     }
     hairl::Observation msg = observation_message(stamp);
     observation_pub_.publish(msg);
+    current_stamp_ = stamp;
 
     const bool due = settings_.publish_rate <= 0.0 ||
                      (stamp - last_pose_stamp_).toSec() >=
@@ -255,6 +260,15 @@ class SimNode {
       } catch (const std::exception& e) {
         error = e.what();
       }
+    } else if (!msg->header.stamp.isZero() &&
+               msg->header.stamp != current_stamp_) {
+      // An answer to an observation that is no longer current (a ~reset came
+      // in between): applying it would run two control loops at once.
+      ROS_DEBUG(
+          "sim_node: dropped an action stamped %.3f; current "
+          "observation is stamped %.3f",
+          msg->header.stamp.toSec(), current_stamp_.toSec());
+      return;
     } else {
       hairl::Observation ignored;
       if (step_locked(action, &ignored, &error)) return;
@@ -369,6 +383,7 @@ class SimNode {
   uint64_t step_ns_ = 0;
   uint64_t ticks_ = 0;  // simulated time in steps, never reset
   ros::Time last_pose_stamp_;
+  ros::Time current_stamp_;  // of the last observation published
   bool publish_clock_ = false;
   std::atomic<bool> paused_{false};
   std::atomic<bool> running_{true};

@@ -45,10 +45,10 @@ void Env::check_action(const Eigen::Ref<const Eigen::VectorXd>& action) const {
     for (const auto& name : actuator_names(*model_)) {
       names += (names.empty() ? "" : ", ") + name;
     }
-    throw std::invalid_argument(
-        "action has " + std::to_string(action.size()) + " values; " +
-        task_->name() + " expects " + std::to_string(model_->nu) + " (" +
-        names + ")");
+    throw std::invalid_argument("action has " + std::to_string(action.size()) +
+                                " values; " + task_->name() + " expects " +
+                                std::to_string(model_->nu) + " (" + names +
+                                ")");
   }
   for (int i = 0; i < action.size(); ++i) {
     if (!std::isfinite(action[i])) {

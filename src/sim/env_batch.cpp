@@ -8,9 +8,10 @@ namespace hairl {
 EnvBatch::EnvBatch(ModelPtr model, std::shared_ptr<const Task> task, int count,
                    uint64_t seed) {
   if (count < 1) {
-    throw std::invalid_argument("an environment batch needs at least 1 "
-                                "environment, got " +
-                                std::to_string(count));
+    throw std::invalid_argument(
+        "an environment batch needs at least 1 "
+        "environment, got " +
+        std::to_string(count));
   }
   for (int i = 0; i < count; ++i) {
     envs_.push_back(std::make_unique<Env>(model, task, derive_seed(seed, i)));

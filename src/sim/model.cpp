@@ -9,16 +9,15 @@ ModelPtr load_model(const std::string& path) {
   char error[1024] = "";
   const bool binary =
       path.size() > 4 && path.compare(path.size() - 4, 4, ".mjb") == 0;
-  mjModel* model = binary ? mj_loadModel(path.c_str(), nullptr)
-                          : mj_loadXML(path.c_str(), nullptr, error,
-                                       sizeof(error));
+  mjModel* model =
+      binary ? mj_loadModel(path.c_str(), nullptr)
+             : mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
   if (model == nullptr) {
     throw std::runtime_error("cannot load MuJoCo model '" + path + "': " +
                              (error[0] ? error : "not a readable model file"));
   }
-  return ModelPtr(model, [](const mjModel* m) {
-    mj_deleteModel(const_cast<mjModel*>(m));
-  });
+  return ModelPtr(
+      model, [](const mjModel* m) { mj_deleteModel(const_cast<mjModel*>(m)); });
 }
 
 std::vector<ScalarJoint> scalar_joints(const mjModel& model) {

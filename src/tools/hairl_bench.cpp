@@ -80,16 +80,20 @@ int main(int argc, char** argv) {
   int steps = 20000;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--task") task_name = argv[i + 1];
-    else if (flag == "--steps") steps = std::atoi(argv[i + 1]);
-    else if (flag == "--raw-rate-file") rate_file = argv[i + 1];
+    if (flag == "--task")
+      task_name = argv[i + 1];
+    else if (flag == "--steps")
+      steps = std::atoi(argv[i + 1]);
+    else if (flag == "--raw-rate-file")
+      rate_file = argv[i + 1];
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;
     }
   }
   std::shared_ptr<const hairl::Task> task = hairl::make_task(task_name);
-  hairl::ModelPtr model = hairl::load_model(model_dir + "/" + task->model_file());
+  hairl::ModelPtr model =
+      hairl::load_model(model_dir + "/" + task->model_file());
   const int skip = task->frame_skip();
   hairl::Env env(model, task, 0);
   mjData* raw = mj_makeData(model.get());
@@ -110,9 +114,9 @@ int main(int argc, char** argv) {
 
   std::printf("%s benchmark (%d env steps per measurement, best of 5)\n",
               task_name.c_str(), steps);
-  std::printf("%-34s %14s %22s\n", "what", "rate (/s)",
-              "cost vs raw MuJoCo");
-  std::printf("%-34s %14.0f %22s\n", "raw mj_step", raw_mj_step_rate, "1 mj_step");
+  std::printf("%-34s %14s %22s\n", "what", "rate (/s)", "cost vs raw MuJoCo");
+  std::printf("%-34s %14.0f %22s\n", "raw mj_step", raw_mj_step_rate,
+              "1 mj_step");
   std::printf("%-34s %14.0f %17.3f x %d\n", "env step (frame skip)", env_rate,
               raw_env_rate / env_rate, skip);
 

@@ -2,7 +2,8 @@
 // through the ~step service (persistent connection) and through the
 // action -> observation topic round trip.
 //
-//   rosrun hairl hairl_bench_ros [_steps:=5000] [_raw_env_rate:=R] [_sim:=/sim_node]
+//   rosrun hairl hairl_bench_ros [_steps:=5000] [_raw_env_rate:=R]
+//   [_sim:=/sim_node]
 #include <hairl/Action.h>
 #include <hairl/GetInfo.h>
 #include <hairl/Observation.h>
@@ -92,7 +93,8 @@ int main(int argc, char** argv) {
   ros::AsyncSpinner spinner(1);
   spinner.start();
   const auto connect_deadline = Clock::now() + std::chrono::seconds(10);
-  while (action_pub.getNumSubscribers() == 0 && Clock::now() < connect_deadline) {
+  while (action_pub.getNumSubscribers() == 0 &&
+         Clock::now() < connect_deadline) {
     ros::WallDuration(0.01).sleep();
   }
   {
@@ -113,8 +115,8 @@ int main(int argc, char** argv) {
   const double topic_rate = steps / seconds_since(start);
   spinner.stop();
 
-  std::printf("ROS lockstep (%s, %d steps each)\n",
-              info.response.task.c_str(), steps);
+  std::printf("ROS lockstep (%s, %d steps each)\n", info.response.task.c_str(),
+              steps);
   print_row("~step service (persistent)", service_rate, raw_env_rate);
   print_row("action/observation topics", topic_rate, raw_env_rate);
   const bool ok = service_rate >= 2000 && topic_rate >= 2000;

@@ -61,17 +61,27 @@ int main(int argc, char** argv) {
     for (; t < static_cast<int>(i.horizon); ++t) {
       hairl::Step srv;
       srv.request.action.option = -1;
-      for (int j = 0; j < n; ++j) srv.request.action.action.push_back(controller.act(j, t));
+      for (int j = 0; j < n; ++j)
+        srv.request.action.action.push_back(controller.act(j, t));
       if (!step.call(srv) || !srv.response.success) {
         end = "step refused: " + srv.response.message;
         break;
       }
       ret += srv.response.observation.reward;
-      if (srv.response.observation.terminated) { end = "fell (terminated)"; ++t; break; }
-      if (srv.response.observation.truncated) { end = "time limit (truncated)"; ++t; break; }
+      if (srv.response.observation.terminated) {
+        end = "fell (terminated)";
+        ++t;
+        break;
+      }
+      if (srv.response.observation.truncated) {
+        end = "time limit (truncated)";
+        ++t;
+        break;
+      }
     }
-    const double secs = std::chrono::duration<double>(
-                            std::chrono::steady_clock::now() - start).count();
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+            .count();
     std::printf("  %-20s %4d steps, return %8.2f, %s, %.0f steps/s via ~step\n",
                 controller.name, t, ret, end.c_str(), t / secs);
   }
@@ -81,6 +91,7 @@ int main(int argc, char** argv) {
   step.call(bad);
   std::printf("  wrong-length action refused: %s\n",
               bad.response.message.c_str());
-  std::printf("sim_demo done: the simulator ran %d scripted episodes.\n\n", seed);
+  std::printf("sim_demo done: the simulator ran %d scripted episodes.\n\n",
+              seed);
   return 0;
 }

@@ -26,7 +26,8 @@ const std::string kSim = "/sim_node";
 
 // Waits in wall time (simulated time may stand still) until `done` holds.
 bool wait_for(const std::function<bool()>& done, double seconds = 10.0) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+  const ros::WallTime deadline =
+      ros::WallTime::now() + ros::WallDuration(seconds);
   while (ros::WallTime::now() < deadline) {
     if (done()) return true;
     ros::WallDuration(0.005).sleep();
@@ -45,11 +46,12 @@ hairl::Action action_of(std::vector<double> values) {
 template <typename Msg>
 struct Latest {
   Latest(ros::NodeHandle& nh, const std::string& topic) {
-    sub = nh.subscribe<Msg>(topic, 100, [this](const typename Msg::ConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex);
-      msg = m;
-      ++count;
-    });
+    sub =
+        nh.subscribe<Msg>(topic, 100, [this](const typename Msg::ConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mutex);
+          msg = m;
+          ++count;
+        });
   }
   typename Msg::ConstPtr get() {
     std::lock_guard<std::mutex> lock(mutex);
@@ -64,7 +66,8 @@ struct Latest {
 class SimNodeTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(ros::service::waitForService(kSim + "/get_info", ros::Duration(20)));
+    ASSERT_TRUE(
+        ros::service::waitForService(kSim + "/get_info", ros::Duration(20)));
   }
   ros::NodeHandle nh;
 };
@@ -170,6 +173,21 @@ TEST_F(Lockstep, TopicsCarryObservationsJointStatesAndTf) {
       EXPECT_EQ(after->step, before->step + 1);
     }
   }
+  // An action stamped for an older observation is dropped; one stamped for
+  // the current observation applies.
+  const auto current = observation.get();
+  hairl::Action stale = action_of({0.0, 0.0, 0.0});
+  stale.header.stamp = current->header.stamp - ros::Duration(0.008);
+  pub.publish(stale);
+  hairl::Action fresh = action_of({0.0, 0.0, 0.0});
+  fresh.header = current->header;
+  pub.publish(fresh);
+  ASSERT_TRUE(wait_for([&] { return observation.get() != current; }));
+  ros::WallDuration(0.2)
+      .sleep();  // time for the stale one to apply, were it to
+  const auto next = observation.get();
+  EXPECT_EQ(next->header.stamp, current->header.stamp + ros::Duration(0.008));
+
   ASSERT_TRUE(wait_for([&] { return joints.count > 0; }));
   const auto js = joints.get();
   EXPECT_EQ(js->name.size(), 6u);
@@ -177,7 +195,8 @@ TEST_F(Lockstep, TopicsCarryObservationsJointStatesAndTf) {
   EXPECT_EQ(js->velocity.size(), 6u);
   EXPECT_EQ(js->effort.size(), 6u);
 
-  ASSERT_TRUE(wait_for([&] { return tf_buffer.canTransform("world", "torso", ros::Time(0)); }));
+  ASSERT_TRUE(wait_for(
+      [&] { return tf_buffer.canTransform("world", "torso", ros::Time(0)); }));
   const auto torso = tf_buffer.lookupTransform("world", "torso", ros::Time(0));
   EXPECT_NEAR(torso.transform.translation.z, 1.25, 0.1);
   EXPECT_TRUE(tf_buffer.canTransform("world", "foot", ros::Time(0)));
@@ -218,7 +237,8 @@ TEST_F(Lockstep, EpisodesRestartAutomaticallyAfterTheEnd) {
 
 TEST_F(Lockstep, BadModelPathFailsAtStartWithMujocosError) {
   FILE* out = popen(
-      "rosrun hairl sim_node __name:=bad_model_sim _model:=/nonexistent/robot.xml "
+      "rosrun hairl sim_node __name:=bad_model_sim "
+      "_model:=/nonexistent/robot.xml "
       "2>&1",
       "r");
   ASSERT_NE(out, nullptr);

@@ -33,9 +33,11 @@ TEST(Env, StepIsFrameSkipPhysicsSteps) {
   env.step(a);
   for (int i = 0; i < 3; ++i) d->ctrl[i] = a[i];
   for (int k = 0; k < 4; ++k) mj_step(f.model.get(), d);
-  for (int i = 0; i < f.model->nq; ++i) EXPECT_EQ(env.data().qpos[i], d->qpos[i]);
+  for (int i = 0; i < f.model->nq; ++i)
+    EXPECT_EQ(env.data().qpos[i], d->qpos[i]);
   EXPECT_NEAR(env.last_step().reward,
-              (d->qpos[0] - x_before) / 0.008 + 1 - 1e-3 * a.squaredNorm(), 1e-12);
+              (d->qpos[0] - x_before) / 0.008 + 1 - 1e-3 * a.squaredNorm(),
+              1e-12);
   mj_deleteData(d);
 }
 
@@ -46,7 +48,8 @@ TEST(Env, ResetNoiseIsSmallUniform) {
   for (int e = 0; e < 20; ++e) {
     env.reset();
     for (int i = 0; i < f.model->nq; ++i) {
-      largest = std::max(largest, std::abs(env.data().qpos[i] - f.model->qpos0[i]));
+      largest =
+          std::max(largest, std::abs(env.data().qpos[i] - f.model->qpos0[i]));
     }
     for (int i = 0; i < f.model->nv; ++i) {
       largest = std::max(largest, std::abs(env.data().qvel[i]));
@@ -99,7 +102,8 @@ TEST(Env, SameSeedSameEpisodesBitForBit) {
   for (int t = 0; t < 2500; ++t) {
     const EnvStep sa = a.step(random_action(actions_a, 6));
     const EnvStep sb = b.step(random_action(actions_b, 6));
-    ASSERT_TRUE(bitwise_equal(a.observation(), b.observation())) << "step " << t;
+    ASSERT_TRUE(bitwise_equal(a.observation(), b.observation()))
+        << "step " << t;
     ASSERT_EQ(sa.reward, sb.reward);
     if (sa.done()) {
       a.reset();
@@ -142,7 +146,8 @@ TEST(EnvBatch, EqualsSingleEnvsWithDerivedSeeds) {
   EnvBatch batch(f.model, f.task, n, seed);
   std::vector<std::unique_ptr<Env>> singles;
   for (int i = 0; i < n; ++i) {
-    singles.push_back(std::make_unique<Env>(f.model, f.task, derive_seed(seed, i)));
+    singles.push_back(
+        std::make_unique<Env>(f.model, f.task, derive_seed(seed, i)));
   }
   batch.reset();
   for (int i = 0; i < n; ++i) singles[i]->reset();
@@ -150,7 +155,8 @@ TEST(EnvBatch, EqualsSingleEnvsWithDerivedSeeds) {
   RowMatrix actions(n, 3);
   int episodes_ended = 0;
   for (int t = 0; t < 400; ++t) {
-    for (int k = 0; k < actions.size(); ++k) actions.data()[k] = rng.uniform(-1, 1);
+    for (int k = 0; k < actions.size(); ++k)
+      actions.data()[k] = rng.uniform(-1, 1);
     const BatchStep& step = batch.step(actions);
     for (int i = 0; i < n; ++i) {
       const EnvStep s = singles[i]->step(actions.row(i).transpose());

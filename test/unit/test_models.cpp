@@ -33,7 +33,8 @@ class ModelParity : public ::testing::TestWithParam<const char*> {
 void expect_array_near(const char* what, const mjtNum* ours, const mjtNum* gym,
                        int count) {
   for (int i = 0; i < count; ++i) {
-    EXPECT_NEAR(ours[i], gym[i], kStructureTolerance) << what << "[" << i << "]";
+    EXPECT_NEAR(ours[i], gym[i], kStructureTolerance)
+        << what << "[" << i << "]";
   }
 }
 
@@ -62,13 +63,15 @@ TEST_P(ModelParity, CompiledModelsAreEqual) {
   ASSERT_EQ(a.ngeom, b.ngeom);
   EXPECT_EQ(a.opt.timestep, b.opt.timestep);
   EXPECT_EQ(a.opt.integrator, b.opt.integrator);
-  for (int i = 0; i < a.nbody; ++i) EXPECT_EQ(a.body_parentid[i], b.body_parentid[i]);
+  for (int i = 0; i < a.nbody; ++i)
+    EXPECT_EQ(a.body_parentid[i], b.body_parentid[i]);
   expect_array_near("body_pos", a.body_pos, b.body_pos, 3 * a.nbody);
   expect_quaternions_near("body_quat", a.body_quat, b.body_quat, a.nbody);
   expect_array_near("body_ipos", a.body_ipos, b.body_ipos, 3 * a.nbody);
   expect_quaternions_near("body_iquat", a.body_iquat, b.body_iquat, a.nbody);
   expect_array_near("body_mass", a.body_mass, b.body_mass, a.nbody);
-  expect_array_near("body_inertia", a.body_inertia, b.body_inertia, 3 * a.nbody);
+  expect_array_near("body_inertia", a.body_inertia, b.body_inertia,
+                    3 * a.nbody);
   for (int i = 0; i < a.ngeom; ++i) {
     EXPECT_EQ(a.geom_type[i], b.geom_type[i]) << "geom " << i;
     EXPECT_EQ(a.geom_bodyid[i], b.geom_bodyid[i]) << "geom " << i;
@@ -79,14 +82,18 @@ TEST_P(ModelParity, CompiledModelsAreEqual) {
   expect_array_near("geom_size", a.geom_size, b.geom_size, 3 * a.ngeom);
   expect_array_near("geom_pos", a.geom_pos, b.geom_pos, 3 * a.ngeom);
   expect_quaternions_near("geom_quat", a.geom_quat, b.geom_quat, a.ngeom);
-  expect_array_near("geom_friction", a.geom_friction, b.geom_friction, 3 * a.ngeom);
+  expect_array_near("geom_friction", a.geom_friction, b.geom_friction,
+                    3 * a.ngeom);
   expect_array_near("geom_margin", a.geom_margin, b.geom_margin, a.ngeom);
-  expect_array_near("geom_solref", a.geom_solref, b.geom_solref, mjNREF * a.ngeom);
-  expect_array_near("geom_solimp", a.geom_solimp, b.geom_solimp, mjNIMP * a.ngeom);
+  expect_array_near("geom_solref", a.geom_solref, b.geom_solref,
+                    mjNREF * a.ngeom);
+  expect_array_near("geom_solimp", a.geom_solimp, b.geom_solimp,
+                    mjNIMP * a.ngeom);
   for (int i = 0; i < a.njnt; ++i) {
     EXPECT_EQ(a.jnt_type[i], b.jnt_type[i]) << "joint " << i;
     EXPECT_EQ(a.jnt_limited[i], b.jnt_limited[i]) << "joint " << i;
-    EXPECT_STREQ(mj_id2name(&a, mjOBJ_JOINT, i), mj_id2name(&b, mjOBJ_JOINT, i));
+    EXPECT_STREQ(mj_id2name(&a, mjOBJ_JOINT, i),
+                 mj_id2name(&b, mjOBJ_JOINT, i));
   }
   expect_array_near("jnt_axis", a.jnt_axis, b.jnt_axis, 3 * a.njnt);
   expect_array_near("jnt_pos", a.jnt_pos, b.jnt_pos, 3 * a.njnt);
@@ -96,10 +103,12 @@ TEST_P(ModelParity, CompiledModelsAreEqual) {
   expect_array_near("dof_armature", a.dof_armature, b.dof_armature, a.nv);
   expect_array_near("dof_damping", a.dof_damping, b.dof_damping, a.nv);
   for (int i = 0; i < a.nu; ++i) {
-    EXPECT_EQ(a.actuator_trnid[2 * i], b.actuator_trnid[2 * i]) << "actuator " << i;
+    EXPECT_EQ(a.actuator_trnid[2 * i], b.actuator_trnid[2 * i])
+        << "actuator " << i;
     EXPECT_EQ(a.actuator_ctrllimited[i], b.actuator_ctrllimited[i]);
   }
-  expect_array_near("actuator_gear", a.actuator_gear, b.actuator_gear, 6 * a.nu);
+  expect_array_near("actuator_gear", a.actuator_gear, b.actuator_gear,
+                    6 * a.nu);
   expect_array_near("actuator_ctrlrange", a.actuator_ctrlrange,
                     b.actuator_ctrlrange, 2 * a.nu);
 }
@@ -112,11 +121,14 @@ TEST_P(ModelParity, SameTrajectoriesUnderTheSameControls) {
   Rng rng(2024);
   double worst = 0;
   for (int t = 0; t < 200; ++t) {
-    for (int i = 0; i < a->nu; ++i) da->ctrl[i] = db->ctrl[i] = rng.uniform(-1, 1);
+    for (int i = 0; i < a->nu; ++i)
+      da->ctrl[i] = db->ctrl[i] = rng.uniform(-1, 1);
     mj_step(a, da);
     mj_step(b, db);
-    for (int i = 0; i < a->nq; ++i) worst = std::max(worst, std::abs(da->qpos[i] - db->qpos[i]));
-    for (int i = 0; i < a->nv; ++i) worst = std::max(worst, std::abs(da->qvel[i] - db->qvel[i]));
+    for (int i = 0; i < a->nq; ++i)
+      worst = std::max(worst, std::abs(da->qpos[i] - db->qpos[i]));
+    for (int i = 0; i < a->nv; ++i)
+      worst = std::max(worst, std::abs(da->qvel[i] - db->qvel[i]));
   }
   EXPECT_LE(worst, kTrajectoryTolerance) << "largest qpos/qvel difference";
   // The controls must have moved the robot, or the comparison proves little.
@@ -144,9 +156,9 @@ TEST(Models, LoadErrorCarriesMujocoText) {
 TEST(Models, InitialHeightsAreTheGymOnes) {
   // A model with absolute positions can load in local mode and be silently
   // wrong: the torso heights pin it down (toolchain notes, pitfall 10).
-  for (auto [file, height] : {std::pair{"hopper.xml", 1.25},
-                              std::pair{"walker2d.xml", 1.25},
-                              std::pair{"ant.xml", 0.75}}) {
+  for (auto [file, height] :
+       {std::pair{"hopper.xml", 1.25}, std::pair{"walker2d.xml", 1.25},
+        std::pair{"ant.xml", 0.75}}) {
     ModelPtr model = load_model(test::model_path(file));
     mjData* data = mj_makeData(model.get());
     mj_forward(model.get(), data);

@@ -21,21 +21,26 @@ struct Scene {
   const mjModel& model() const { return *fixture.model; }
   bool terminated() const {
     const std::vector<double> zero(model().nu, 0.0);
-    return task().outcome(model(), *data, task().progress(model(), *data),
-                          zero.data(), 0.008).terminated;
+    return task()
+        .outcome(model(), *data, task().progress(model(), *data), zero.data(),
+                 0.008)
+        .terminated;
   }
   test::TaskFixture fixture;
   mjData* data;
 };
 
 TEST(Tasks, RegistryNamesKnownTasksAndRefusesOthers) {
-  EXPECT_EQ(task_names(), (std::vector<std::string>{"ant", "hopper", "walker2d"}));
+  EXPECT_EQ(task_names(),
+            (std::vector<std::string>{"ant", "hopper", "walker2d"}));
   try {
     make_task("cheetah");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("expected one of: ant, hopper, walker2d"),
-              std::string::npos) << e.what();
+    EXPECT_NE(
+        std::string(e.what()).find("expected one of: ant, hopper, walker2d"),
+        std::string::npos)
+        << e.what();
   }
 }
 
@@ -57,7 +62,8 @@ TEST(Hopper, ObservationIsQposWithoutXThenClippedQvel) {
   s.data->qvel[5] = 3.5;
   double obs[11];
   s.task().observe(s.model(), *s.data, obs);
-  const double expected[11] = {0.2, 0.3, 0.4, 0.5, 0.6, 10.0, 0, 0, -10.0, 0, 3.5};
+  const double expected[11] = {0.2, 0.3, 0.4,   0.5, 0.6, 10.0,
+                               0,   0,   -10.0, 0,   3.5};
   for (int i = 0; i < 11; ++i) EXPECT_DOUBLE_EQ(obs[i], expected[i]) << i;
 }
 
@@ -65,8 +71,10 @@ TEST(Hopper, RewardIsForwardSpeedPlusAliveMinusControlCost) {
   Scene s("hopper");
   s.data->qpos[0] = 1.0;
   const double action[3] = {0.5, -0.5, 2.0};  // unclipped: cost uses 2.0
-  const StepOutcome out = s.task().outcome(s.model(), *s.data, 0.992, action, 0.008);
-  EXPECT_NEAR(out.reward, 0.008 / 0.008 + 1.0 - 1e-3 * (0.25 + 0.25 + 4.0), 1e-12);
+  const StepOutcome out =
+      s.task().outcome(s.model(), *s.data, 0.992, action, 0.008);
+  EXPECT_NEAR(out.reward, 0.008 / 0.008 + 1.0 - 1e-3 * (0.25 + 0.25 + 4.0),
+              1e-12);
   EXPECT_FALSE(out.terminated);
 }
 
@@ -112,7 +120,8 @@ TEST(Walker2d, RewardUsesItsOwnActionDimension) {
   Scene s("walker2d");
   s.data->qpos[0] = -0.016;
   const double action[6] = {1, 1, 1, 1, 1, 1};
-  const StepOutcome out = s.task().outcome(s.model(), *s.data, 0.0, action, 0.008);
+  const StepOutcome out =
+      s.task().outcome(s.model(), *s.data, 0.0, action, 0.008);
   EXPECT_NEAR(out.reward, -2.0 + 1.0 - 6e-3, 1e-12);
 }
 
@@ -126,7 +135,8 @@ TEST(Ant, ObservationRewardAndTermination) {
   // Progress is the torso's x from xpos; 0.05 s per step (frame skip 5).
   s.data->xpos[3] = 0.1;
   const double action[8] = {1, 0, 0, 0, 0, 0, 0, -1};
-  const StepOutcome out = s.task().outcome(s.model(), *s.data, 0.0, action, 0.05);
+  const StepOutcome out =
+      s.task().outcome(s.model(), *s.data, 0.0, action, 0.05);
   EXPECT_NEAR(out.reward, 0.1 / 0.05 + 1.0 - 0.5 * 2.0, 1e-12);
   s.data->qpos[2] = 0.2;  // inclusive range [0.2, 1.0]
   EXPECT_FALSE(s.terminated());

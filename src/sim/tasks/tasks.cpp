@@ -32,8 +32,8 @@ std::unique_ptr<Task> make_task(const std::string& name,
   if (found == registry().end()) {
     std::string known;
     for (const auto& n : task_names()) known += (known.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("unknown task '" + name + "'; expected one of: " +
-                                known);
+    throw std::invalid_argument("unknown task '" + name +
+                                "'; expected one of: " + known);
   }
   return found->second(options);
 }

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# make bench: simulation speed on Hopper, every figure a ratio to raw MuJoCo
+# measured in the same run. Writes the table to bench/results/sim_bench.txt too.
+set -euo pipefail
+source "$(dirname "$0")/../scripts/env.sh"
+out="$repo/bench/results"
+mkdir -p "$out" "$ROS_HOME"
+steps=${BENCH_STEPS:-20000}
+rate_file=$(mktemp)
+{
+  echo "# $(date -u +%Y-%m-%dT%H:%M:%SZ) on $(nproc) cores"
+  rosrun hairl hairl_bench "$repo/models" --task hopper --steps "$steps" --raw-rate-file "$rate_file"
+  raw_env_rate=$(cat "$rate_file")
+  echo
+  port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
+  export ROS_MASTER_URI="http://127.0.0.1:$port"
+  # No /clock and no subscribers but the benchmark: the lockstep path itself.
+  roslaunch -p "$port" hairl sim.launch task:=hopper use_sim_time:=false \
+    > "$ROS_HOME/bench_sim.log" 2>&1 &
+  launch=$!
+  trap 'kill -INT $launch 2>/dev/null; wait $launch 2>/dev/null || true' EXIT
+  until rosparam get /run_id > /dev/null 2>&1; do sleep 0.2; done
+  rosrun hairl hairl_bench_ros _steps:=5000 _raw_env_rate:="$raw_env_rate"
+} | tee "$out/sim_bench.txt"
+rm -f "$rate_file"
