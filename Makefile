@@ -24,4 +24,4 @@ bench: build
 	@bash bench/sim_bench.sh
 
 format:
-	@clang-format -i $$(git ls-files '*.cpp' '*.h')
+	@clang-format -i $$(find src include test -name '*.cpp' -o -name '*.h')

@@ -15,7 +15,7 @@ packages=(
   python3-rosgraph-msgs
   libeigen3-dev libgtest-dev libyaml-cpp-dev libmujoco-dev libqhull-dev libgl-dev
   libtorch-dev libopenblas0-pthread libpng-dev
-  cmake g++ make
+  cmake g++ make clang-format catkin-lint
 )
 
 missing=()

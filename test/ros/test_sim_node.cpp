@@ -19,6 +19,8 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <tuple>
+#include <utility>
 
 namespace {
 
@@ -235,21 +237,41 @@ TEST_F(Lockstep, EpisodesRestartAutomaticallyAfterTheEnd) {
   EXPECT_EQ(srv.response.observation.step, 1u);
 }
 
-TEST_F(Lockstep, BadModelPathFailsAtStartWithMujocosError) {
-  FILE* out = popen(
-      "rosrun hairl sim_node __name:=bad_model_sim "
-      "_model:=/nonexistent/robot.xml "
-      "2>&1",
-      "r");
-  ASSERT_NE(out, nullptr);
+// Runs a second sim_node with `args`; returns its exit status and output.
+// Each run has a node name of its own: private parameters set with _name:=
+// stay on the parameter server after the node exits.
+std::pair<int, std::string> run_sim_node(const std::string& args) {
+  static int runs = 0;
+  const std::string command = "rosrun hairl sim_node __name:=bad_sim_" +
+                              std::to_string(++runs) + " " + args + " 2>&1";
+  FILE* out = popen(command.c_str(), "r");
+  if (out == nullptr) return {-1, "popen failed"};
   std::string text;
   char buffer[512];
   while (fgets(buffer, sizeof(buffer), out)) text += buffer;
-  const int status = pclose(out);
+  return {pclose(out), text};
+}
+
+TEST_F(Lockstep, BadModelPathFailsAtStartWithMujocosError) {
+  const auto [status, text] = run_sim_node("_model:=/nonexistent/robot.xml");
   EXPECT_NE(status, 0);
   EXPECT_NE(text.find("cannot load MuJoCo model '/nonexistent/robot.xml'"),
             std::string::npos)
       << text;
+}
+
+TEST_F(Lockstep, UnknownParameterValuesFailAtStartNamingThem) {
+  auto [status, text] = run_sim_node("_mode:=fast");
+  EXPECT_NE(status, 0);
+  EXPECT_NE(text.find("~mode is 'fast'; expected 'lockstep' or 'realtime'"),
+            std::string::npos)
+      << text;
+  std::tie(status, text) = run_sim_node("_task:=cheetah");
+  EXPECT_NE(status, 0);
+  EXPECT_NE(text.find("unknown task 'cheetah'"), std::string::npos) << text;
+  std::tie(status, text) = run_sim_node("_real_time_factor:=-2.0");
+  EXPECT_NE(status, 0);
+  EXPECT_NE(text.find("~real_time_factor is -2"), std::string::npos) << text;
 }
 
 TEST_F(Realtime, StepsOnItsOwnAndPublishesAMonotonicClock) {
