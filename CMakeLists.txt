@@ -18,6 +18,8 @@ find_package(catkin REQUIRED COMPONENTS
   tf2 tf2_ros tf2_msgs rosbag message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
+find_package(Torch REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 add_message_files(FILES Observation.msg Action.msg)
 add_service_files(FILES Reset.srv Step.srv GetInfo.srv)
@@ -28,39 +30,67 @@ get_target_property(mujoco_INCLUDE_DIRS mujoco::mujoco INTERFACE_INCLUDE_DIRECTO
 get_target_property(mujoco_LIBRARIES mujoco::mujoco IMPORTED_LOCATION_NONE)
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES hairl_core
+  LIBRARIES hairl_sim hairl_learning
   CATKIN_DEPENDS roscpp std_msgs std_srvs sensor_msgs geometry_msgs
                  rosgraph_msgs tf2_ros message_runtime
   DEPENDS mujoco EIGEN3)
 
-# The ROS-free core: tasks and simulation.
-add_library(hairl_core
+# The ROS-free core, in two libraries so that the simulator does not load
+# LibTorch: tasks and simulation, then learning (networks, RL, checkpoints).
+add_library(hairl_sim
+  src/core/config.cpp
   src/core/random.cpp
-  src/sim/model.cpp
   src/sim/env.cpp
   src/sim/env_batch.cpp
-  src/sim/tasks/tasks.cpp
-  src/sim/tasks/planar_walker.cpp
+  src/sim/model.cpp
+  src/sim/tasks/ant.cpp
   src/sim/tasks/hopper.cpp
-  src/sim/tasks/walker2d.cpp
-  src/sim/tasks/ant.cpp)
-target_include_directories(hairl_core PUBLIC
+  src/sim/tasks/planar_walker.cpp
+  src/sim/tasks/tasks.cpp
+  src/sim/tasks/walker2d.cpp)
+target_include_directories(hairl_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(hairl_core PUBLIC mujoco::mujoco Eigen3::Eigen)
+target_link_libraries(hairl_sim PUBLIC mujoco::mujoco Eigen3::Eigen
+  PRIVATE yaml-cpp)
+
+add_library(hairl_learning
+  src/io/checked_file.cpp
+  src/io/checkpoint.cpp
+  src/io/metrics.cpp
+  src/nn/flat_policy.cpp
+  src/nn/mlp.cpp
+  src/nn/option_policy.cpp
+  src/nn/policy.cpp
+  src/rl/collector.cpp
+  src/rl/evaluation.cpp
+  src/rl/expert_training.cpp
+  src/rl/gae.cpp
+  src/rl/policy_runner.cpp
+  src/rl/ppo.cpp
+  src/rl/reward_scaler.cpp)
+target_link_libraries(hairl_learning PUBLIC hairl_sim ${TORCH_LIBRARIES})
+# <torch/torch.h> costs ~18 s per file: compile it once.
+target_precompile_headers(hairl_learning PRIVATE <torch/torch.h>)
 
 # Nodes: translation between ROS and the core, nothing more.
 add_executable(sim_node src/nodes/sim_node.cpp)
 target_include_directories(sim_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(sim_node hairl_core ${catkin_LIBRARIES})
+target_link_libraries(sim_node hairl_sim ${catkin_LIBRARIES})
 add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
 
 # Benchmarks (make bench).
 add_executable(hairl_bench src/tools/hairl_bench.cpp)
-target_link_libraries(hairl_bench hairl_core)
+target_link_libraries(hairl_bench hairl_sim)
 add_executable(hairl_bench_ros src/tools/hairl_bench_ros.cpp)
 target_include_directories(hairl_bench_ros PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_bench_ros ${catkin_LIBRARIES})
 add_dependencies(hairl_bench_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+# Expert training (PPO on the true reward).
+add_executable(train_expert src/tools/train_expert.cpp)
+target_link_libraries(train_expert hairl_learning)
+target_compile_definitions(train_expert PRIVATE
+  HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
 # A scripted demo of the simulator node (make run).
 add_executable(sim_demo src/tools/sim_demo.cpp)
@@ -68,7 +98,8 @@ target_include_directories(sim_demo PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim_demo ${catkin_LIBRARIES})
 add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 
-install(TARGETS hairl_core sim_node hairl_bench hairl_bench_ros sim_demo
+install(TARGETS hairl_sim hairl_learning sim_node hairl_bench hairl_bench_ros
+  sim_demo train_expert
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -88,6 +119,7 @@ if(CATKIN_ENABLE_TESTING)
       CACHE PATH "Reference data (gym models, HierAIRL demos)")
   set(test_definitions
     HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+    HAIRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     HAIRL_REFERENCE_DIR="${HAIRL_REFERENCE_DIR}")
 
   catkin_add_gtest(test_sim
@@ -96,8 +128,18 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_tasks.cpp
     test/unit/test_env.cpp
     test/unit/main.cpp)
-  target_link_libraries(test_sim hairl_core)
+  target_link_libraries(test_sim hairl_sim)
   target_compile_definitions(test_sim PRIVATE ${test_definitions})
+
+  catkin_add_gtest(test_learning
+    test/unit/test_config.cpp
+    test/unit/test_policy.cpp
+    test/unit/test_ppo.cpp
+    test/unit/test_checkpoint.cpp
+    test/unit/main.cpp)
+  target_link_libraries(test_learning hairl_learning)
+  target_compile_definitions(test_learning PRIVATE ${test_definitions})
+  target_precompile_headers(test_learning REUSE_FROM hairl_learning)
 
   add_rostest_gtest(test_sim_node test/ros/sim_node.test
     test/ros/test_sim_node.cpp)

@@ -328,13 +328,9 @@ class SimNode {
     res.action_dim = env_->action_size();
     for (const auto& joint : joints_) res.joint_names.push_back(joint.name);
     res.actuator_names = hairl::actuator_names(model);
-    for (int i = 0; i < model.nu; ++i) {
-      const bool limited = model.actuator_ctrllimited[i];
-      res.action_low.push_back(limited ? model.actuator_ctrlrange[2 * i]
-                                       : -INFINITY);
-      res.action_high.push_back(limited ? model.actuator_ctrlrange[2 * i + 1]
-                                        : INFINITY);
-    }
+    const hairl::ControlRange range = hairl::control_range(model);
+    res.action_low.assign(range.low.data(), range.low.data() + model.nu);
+    res.action_high.assign(range.high.data(), range.high.data() + model.nu);
     res.dt = env_->dt();
     res.horizon = env_->task().horizon();
     res.frame_skip = env_->task().frame_skip();

@@ -1,5 +1,6 @@
 #include "hairl/sim/model.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -44,6 +45,19 @@ std::vector<std::string> actuator_names(const mjModel& model) {
     names.push_back(name ? name : "actuator" + std::to_string(i));
   }
   return names;
+}
+
+ControlRange control_range(const mjModel& model) {
+  ControlRange range;
+  range.low.setConstant(model.nu, -INFINITY);
+  range.high.setConstant(model.nu, INFINITY);
+  for (int i = 0; i < model.nu; ++i) {
+    if (model.actuator_ctrllimited[i]) {
+      range.low[i] = model.actuator_ctrlrange[2 * i];
+      range.high[i] = model.actuator_ctrlrange[2 * i + 1];
+    }
+  }
+  return range;
 }
 
 PoseReader::PoseReader(ModelPtr model)

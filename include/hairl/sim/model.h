@@ -3,6 +3,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +29,12 @@ std::vector<ScalarJoint> scalar_joints(const mjModel& model);
 // Name of body `id`; unnamed bodies are called "body<id>".
 std::string body_name(const mjModel& model, int id);
 std::vector<std::string> actuator_names(const mjModel& model);
+
+// Each actuator's control range; +-infinity where it is not limited.
+struct ControlRange {
+  Eigen::VectorXd low, high;
+};
+ControlRange control_range(const mjModel& model);
 
 // Body poses that match qpos. After mj_step, mjData's xpos and xquat belong
 // to the state before the last integration; this recomputes them for the

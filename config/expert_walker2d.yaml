@@ -1,0 +1,33 @@
+# PPO expert on Walker2d's true reward (train_expert, launch/train_expert.launch).
+task: walker2d            # hopper | walker2d | ant
+seed: 0                   # fixes the whole run
+total_steps: 3000000      # environment steps
+eval_every: 10            # iterations between deterministic evaluations
+eval_episodes: 10         # episodes per evaluation (and in the final report)
+threads: 1                # LibTorch threads; two runs share the 2 cores best at 1
+
+policy:
+  kind: flat              # one MLP Gaussian policy and a value critic
+  actor_hidden: [64, 64]
+  critic_hidden: [64, 64]
+  activation: tanh        # relu | tanh
+  log_std: parameter      # one learned log-std vector, as usual for PPO
+  log_std_init: 0.0
+  log_std_min: -20.0
+  log_std_max: 2.0
+
+ppo:
+  envs: 8                 # 8 x 512 = 4096 steps per iteration
+  steps: 512
+  epochs: 10
+  minibatch: 256
+  gamma: 0.99
+  lambda: 0.95            # GAE
+  clip: 0.2
+  lr_low: 3.0e-4          # the policy (a flat policy has no high level)
+  lr_critic: 3.0e-4
+  lr_schedule: linear     # linear (to 0 at the end) | constant
+  max_grad_norm: 0.5
+  normalize_observations: true
+  normalize_rewards: true # scale by the running std of discounted returns
+  clip_actions: true      # the simulator receives actions clipped to [-1, 1]

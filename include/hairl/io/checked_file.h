@@ -1,0 +1,34 @@
+// Files that know when they are damaged: a header (magic, format version,
+// payload length, FNV-1a 64 checksum) before the payload, written
+// atomically. Checkpoints of every kind use it.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace hairl {
+
+// What is wrong with a file, in words for the user.
+class CheckpointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Writes `write(temporary_path)`'s file to `path` atomically: a crash or an
+// exception leaves the old file (or none), never a partial one.
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string&)>& write);
+
+// `kind` names the file's purpose in the magic ("policy", "trainer").
+void write_checked_file(const std::string& path, const std::string& kind,
+                        uint32_t version, const std::string& payload);
+
+// Returns the payload. Throws CheckpointError when the file is missing, is
+// not a hairl `kind` file, has another version than `version`, is truncated
+// or fails its checksum.
+std::string read_checked_file(const std::string& path, const std::string& kind,
+                              uint32_t version);
+
+}  // namespace hairl

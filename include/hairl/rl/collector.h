@@ -1,0 +1,44 @@
+// On-policy rollouts of a policy on a batch of environments, with batched
+// inference: the experience PPO learns from.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "hairl/nn/policy.h"
+#include "hairl/rl/rollout.h"
+#include "hairl/sim/env_batch.h"
+
+namespace hairl {
+
+class Collector {
+ public:
+  Collector(ModelPtr model, std::shared_ptr<const Task> task, int envs,
+            uint64_t seed);
+
+  // Runs `steps` steps in every environment, sampling from `policy`. With
+  // `update_normalizer` the policy's observation statistics absorb each
+  // batch of observations before it is normalised. With `clip_actions` the
+  // environments receive actions clipped to the actuators' control range
+  // (the rollout keeps the sampled ones, whose log-probabilities PPO needs).
+  Rollout collect(PolicyImpl& policy, int steps, bool update_normalizer,
+                  bool clip_actions);
+
+  int envs() const { return batch_.size(); }
+  int observation_size() const { return batch_.observation_size(); }
+  int action_size() const { return batch_.action_size(); }
+
+ private:
+  EnvBatch batch_;
+  ControlRange range_;
+  torch::Tensor prev_options_;          // (B), N at episode starts
+  std::vector<double> episode_return_;  // running, per environment
+  std::vector<int> episode_length_;
+};
+
+// V(S, Z_prev) = sum_Z pi_theta(Z | S, Z_prev) Q(S, Z) without gradient.
+torch::Tensor high_level_value(PolicyImpl& policy,
+                               const torch::Tensor& normalized,
+                               const torch::Tensor& prev_option);
+
+}  // namespace hairl

@@ -1,0 +1,27 @@
+// Reward scaling by the running standard deviation of the discounted return
+// (as stable-baselines3's VecNormalize): keeps PPO's value targets near unit
+// scale whatever the task's reward magnitude.
+#pragma once
+
+#include <torch/types.h>
+
+#include <vector>
+
+namespace hairl {
+
+class RewardScaler {
+ public:
+  RewardScaler(int envs, double gamma, double clip = 10.0);
+  // rewards (T*B), episode_end (T*B) time-major; returns scaled rewards and
+  // updates the statistics.
+  torch::Tensor scale(const torch::Tensor& rewards,
+                      const torch::Tensor& episode_end, int steps);
+
+ private:
+  int envs_;
+  double gamma_, clip_;
+  std::vector<double> discounted_;  // per environment
+  double mean_ = 0.0, var_ = 1.0, count_ = 0.0;
+};
+
+}  // namespace hairl

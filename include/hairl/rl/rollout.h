@@ -1,0 +1,34 @@
+// A batch of on-policy experience: T steps of B environments, flattened
+// time-major (row t * B + b), as the policy saw it (normalised observations).
+#pragma once
+
+#include <torch/types.h>
+
+#include <vector>
+
+namespace hairl {
+
+struct Rollout {
+  int steps = 0;               // T
+  int envs = 0;                // B
+  torch::Tensor observations;  // (T*B, D) normalised, float
+  torch::Tensor prev_options;  // (T*B) long; N marks an episode's first step
+  torch::Tensor options;       // (T*B) long
+  torch::Tensor actions;       // (T*B, A) as sampled (before clipping)
+  torch::Tensor log_prob_high, log_prob_low;  // (T*B) at collection
+  torch::Tensor value_high;   // (T*B) V(S, Z_prev) = sum pi_theta Q
+  torch::Tensor value_low;    // (T*B) Q(S, Z)
+  torch::Tensor env_rewards;  // (T*B) the task's reward
+  torch::Tensor terminated;   // (T*B) bool
+  torch::Tensor truncated;    // (T*B) bool: cut by the time limit
+  // V(S_final, Z) where truncated (for the bootstrap), 0 elsewhere.
+  torch::Tensor truncation_value;  // (T*B)
+  // V(S_T, Z_{T-1}) after the last step, to bootstrap the unfinished tail.
+  torch::Tensor last_value;  // (B)
+
+  // Episodes that finished during the rollout: true return and length.
+  std::vector<double> episode_returns;
+  std::vector<int> episode_lengths;
+};
+
+}  // namespace hairl

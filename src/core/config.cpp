@@ -1,0 +1,138 @@
+#include "hairl/core/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace hairl {
+
+struct Config::Impl {
+  YAML::Node node;
+  std::string origin;
+};
+
+Config::Config() : impl_(std::make_shared<Impl>()) {}
+
+Config Config::from_string(const std::string& text, const std::string& origin) {
+  Config config;
+  auto impl = std::make_shared<Impl>();
+  impl->origin = origin;
+  try {
+    impl->node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(origin + " is not valid YAML: " + e.what());
+  }
+  if (!impl->node.IsNull() && !impl->node.IsMap()) {
+    throw std::invalid_argument(origin + " must be a YAML map of settings");
+  }
+  config.impl_ = impl;
+  return config;
+}
+
+Config Config::from_file(const std::string& path) {
+  YAML::Node node;
+  try {
+    node = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument("cannot read configuration file '" + path +
+                                "'");
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + " is not valid YAML: " + e.what());
+  }
+  if (!node.IsNull() && !node.IsMap()) {
+    throw std::invalid_argument(path + " must be a YAML map of settings");
+  }
+  Config config;
+  auto impl = std::make_shared<Impl>();
+  impl->node = node;
+  impl->origin = path;
+  config.impl_ = impl;
+  return config;
+}
+
+bool Config::has(const std::string& key) const {
+  return impl_->node.IsMap() && impl_->node[key].IsDefined();
+}
+
+const std::string& Config::origin() const { return impl_->origin; }
+
+Config Config::section(const std::string& key) const {
+  Config child;
+  auto impl = std::make_shared<Impl>();
+  impl->origin = impl_->origin + ": " + key;
+  if (has(key)) {
+    impl->node = impl_->node[key];
+    if (!impl->node.IsMap() && !impl->node.IsNull()) {
+      throw std::invalid_argument(impl->origin + " must be a map of settings");
+    }
+  }
+  child.impl_ = impl;
+  return child;
+}
+
+namespace {
+template <class T>
+void read_scalar(const Config& config, const YAML::Node& root,
+                 const std::string& key, T& value, const char* expected) {
+  if (!root.IsMap() || !root[key].IsDefined()) return;
+  const YAML::Node node = root[key];
+  try {
+    if (!node.IsScalar()) throw YAML::Exception(YAML::Mark(), "not a scalar");
+    value = node.as<T>();
+  } catch (const YAML::Exception&) {
+    std::ostringstream found;
+    found << node;
+    throw std::invalid_argument(config.origin() + ": " + key + " is '" +
+                                found.str() + "'; expected " + expected);
+  }
+}
+}  // namespace
+
+void Config::read(const std::string& key, bool& value) const {
+  read_scalar(*this, impl_->node, key, value, "true or false");
+}
+void Config::read(const std::string& key, int& value) const {
+  read_scalar(*this, impl_->node, key, value, "an integer");
+}
+void Config::read(const std::string& key, uint64_t& value) const {
+  read_scalar(*this, impl_->node, key, value, "a non-negative integer");
+}
+void Config::read(const std::string& key, double& value) const {
+  read_scalar(*this, impl_->node, key, value, "a number");
+}
+void Config::read(const std::string& key, std::string& value) const {
+  read_scalar(*this, impl_->node, key, value, "a string");
+}
+void Config::read(const std::string& key, std::vector<int>& value) const {
+  if (!has(key)) return;
+  const YAML::Node node = impl_->node[key];
+  try {
+    if (!node.IsSequence()) throw YAML::Exception(YAML::Mark(), "not a list");
+    value = node.as<std::vector<int>>();
+  } catch (const YAML::Exception&) {
+    std::ostringstream found;
+    found << node;
+    throw std::invalid_argument(origin() + ": " + key + " is '" + found.str() +
+                                "'; expected a list of integers");
+  }
+}
+
+void Config::check_keys(const std::vector<std::string>& known) const {
+  if (!impl_->node.IsMap()) return;
+  std::string unknown;
+  for (const auto& entry : impl_->node) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      unknown += (unknown.empty() ? "" : ", ") + key;
+    }
+  }
+  if (!unknown.empty()) {
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw std::invalid_argument(origin() + ": unknown setting(s) " + unknown +
+                                "; known settings: " + list);
+  }
+}
+
+}  // namespace hairl

@@ -1,0 +1,146 @@
+#include "hairl/io/checkpoint.h"
+
+#include <torch/torch.h>
+
+#include <sstream>
+
+#include "hairl/core/config.h"
+
+namespace hairl {
+
+namespace {
+constexpr const char* kKind = "policy";
+
+std::string first_line(const std::string& text) {
+  return text.substr(0, text.find('\n'));
+}
+
+template <class T>
+T read_value(torch::serialize::InputArchive& archive, const std::string& path,
+             const char* key) {
+  c10::IValue value;
+  bool found = false;
+  try {
+    found = archive.try_read(key, value);
+  } catch (const std::exception&) {
+  }
+  if (!found) {
+    throw CheckpointError("checkpoint '" + path + "' has no '" + key +
+                          "' entry: not a complete hairl policy checkpoint");
+  }
+  try {
+    return value.to<T>();
+  } catch (const c10::Error&) {
+    throw CheckpointError("checkpoint '" + path + "': entry '" + key +
+                          "' has the wrong type");
+  }
+}
+PolicyCheckpoint read_checkpoint(const std::string& path) {
+  const std::string payload =
+      read_checked_file(path, kKind, kPolicyCheckpointVersion);
+  torch::serialize::InputArchive archive;
+  archive.load_from(payload.data(), payload.size());
+  PolicyCheckpoint checkpoint;
+  checkpoint.task = read_value<std::string>(archive, path, "task");
+  const int64_t observation_size =
+      read_value<int64_t>(archive, path, "observation_size");
+  const int64_t action_size = read_value<int64_t>(archive, path, "action_size");
+  checkpoint.training_steps = static_cast<uint64_t>(
+      read_value<int64_t>(archive, path, "training_steps"));
+  PolicyConfig config;
+  try {
+    read_config(Config::from_string(
+                    read_value<std::string>(archive, path, "policy_config"),
+                    path + ": policy_config"),
+                config);
+    checkpoint.policy = make_policy(static_cast<int>(observation_size),
+                                    static_cast<int>(action_size), config);
+  } catch (const std::invalid_argument& e) {
+    throw CheckpointError(
+        "checkpoint '" + path +
+        "' has an invalid network configuration: " + e.what());
+  }
+  // Module::load replaces tensors whatever their shapes: check them.
+  std::vector<std::pair<std::string, std::vector<int64_t>>> shapes;
+  for (const auto& item : checkpoint.policy->named_parameters()) {
+    shapes.emplace_back(item.key(), item.value().sizes().vec());
+  }
+  for (const auto& item : checkpoint.policy->named_buffers()) {
+    shapes.emplace_back(item.key(), item.value().sizes().vec());
+  }
+  try {
+    torch::serialize::InputArchive weights;
+    archive.read("policy", weights);
+    checkpoint.policy->load(weights);
+    auto loaded = checkpoint.policy->named_parameters();
+    auto buffers = checkpoint.policy->named_buffers();
+    for (const auto& [name, shape] : shapes) {
+      const torch::Tensor* t = loaded.find(name);
+      if (t == nullptr) t = buffers.find(name);
+      if (t == nullptr || t->sizes().vec() != shape) {
+        throw CheckpointError("checkpoint '" + path +
+                              "': the weights do not match its network "
+                              "configuration ('" +
+                              name + "' differs)");
+      }
+    }
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw CheckpointError("checkpoint '" + path +
+                          "': the weights do not match its network "
+                          "configuration or are damaged (" +
+                          first_line(e.what()) + ")");
+  }
+  checkpoint.policy->eval();
+  return checkpoint;
+}
+}  // namespace
+
+void save_policy(const std::string& path, const std::string& task,
+                 PolicyImpl& policy, uint64_t training_steps) {
+  torch::serialize::OutputArchive archive;
+  archive.write("task", c10::IValue(task));
+  archive.write("observation_size",
+                c10::IValue(static_cast<int64_t>(policy.observation_size())));
+  archive.write("action_size",
+                c10::IValue(static_cast<int64_t>(policy.action_size())));
+  archive.write("policy_config", c10::IValue(config_to_yaml(policy.config())));
+  archive.write("training_steps",
+                c10::IValue(static_cast<int64_t>(training_steps)));
+  torch::serialize::OutputArchive weights;
+  policy.save(weights);
+  archive.write("policy", weights);
+  std::ostringstream payload;
+  archive.save_to(payload);
+  write_checked_file(path, kKind, kPolicyCheckpointVersion, payload.str());
+}
+
+PolicyCheckpoint load_policy(const std::string& path) {
+  try {
+    return read_checkpoint(path);
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // LibTorch's readers throw several kinds of errors on damaged archives.
+    throw CheckpointError("checkpoint '" + path + "' is damaged (" +
+                          first_line(e.what()) + ")");
+  }
+}
+
+void check_compatible(const PolicyCheckpoint& checkpoint,
+                      const std::string& path, const std::string& task,
+                      int observation_size, int action_size) {
+  const PolicyImpl& p = *checkpoint.policy;
+  if (checkpoint.task != task || p.observation_size() != observation_size ||
+      p.action_size() != action_size) {
+    throw CheckpointError(
+        "checkpoint '" + path + "' is for " + checkpoint.task + " (" +
+        std::to_string(p.observation_size()) + " observations, " +
+        std::to_string(p.action_size()) + " actions); expected " + task + " (" +
+        std::to_string(observation_size) + " observations, " +
+        std::to_string(action_size) + " actions)");
+  }
+}
+
+}  // namespace hairl

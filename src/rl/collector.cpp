@@ -1,0 +1,138 @@
+#include "hairl/rl/collector.h"
+
+#include <torch/torch.h>
+
+namespace hairl {
+
+namespace {
+torch::Tensor to_tensor(const RowMatrix& m) {
+  return torch::from_blob(const_cast<double*>(m.data()), {m.rows(), m.cols()},
+                          torch::kDouble)
+      .to(torch::kFloat);
+}
+}  // namespace
+
+torch::Tensor high_level_value(PolicyImpl& policy,
+                               const torch::Tensor& normalized,
+                               const torch::Tensor& prev_option) {
+  torch::NoGradGuard no_grad;
+  const bool was_training = policy.is_training();
+  policy.eval();
+  const torch::Tensor probs =
+      torch::softmax(policy.option_logits(normalized, prev_option), -1);
+  const torch::Tensor value =
+      (probs * policy.option_values(normalized)).sum(-1);
+  if (was_training) policy.train();
+  return value;
+}
+
+Collector::Collector(ModelPtr model, std::shared_ptr<const Task> task, int envs,
+                     uint64_t seed)
+    : batch_(model, std::move(task), envs, seed),
+      range_(control_range(*model)),
+      episode_return_(envs, 0.0),
+      episode_length_(envs, 0) {
+  batch_.reset();
+}
+
+Rollout Collector::collect(PolicyImpl& policy, int steps,
+                           bool update_normalizer, bool clip_actions) {
+  torch::NoGradGuard no_grad;
+  const int envs = batch_.size();
+  const int n = policy.num_options();
+  if (!prev_options_.defined() || prev_options_.size(0) != envs) {
+    prev_options_ = torch::full({envs}, n, torch::kLong);
+  }
+  Rollout r;
+  r.steps = steps;
+  r.envs = envs;
+  std::vector<torch::Tensor> obs, prev, opt, actions, lph, lpl, vh, vl, rew,
+      term, trunc, tval;
+  const torch::Tensor low =
+      torch::from_blob(range_.low.data(), {range_.low.size()}, torch::kDouble)
+          .to(torch::kFloat);
+  const torch::Tensor high =
+      torch::from_blob(range_.high.data(), {range_.high.size()}, torch::kDouble)
+          .to(torch::kFloat);
+  RowMatrix env_actions(envs, batch_.action_size());
+
+  for (int t = 0; t < steps; ++t) {
+    const torch::Tensor raw = to_tensor(batch_.observations());
+    if (update_normalizer) policy.update_normalizer(raw);
+    const torch::Tensor normalized = policy.normalize(raw);
+    const PolicyAction a = act(policy, normalized, prev_options_, false);
+    torch::Tensor sent = a.action;
+    if (clip_actions) sent = torch::max(torch::min(sent, high), low);
+    const torch::Tensor sent_double = sent.to(torch::kDouble).contiguous();
+    std::copy(sent_double.data_ptr<double>(),
+              sent_double.data_ptr<double>() + sent_double.numel(),
+              env_actions.data());
+    const BatchStep& step = batch_.step(env_actions);
+
+    obs.push_back(normalized);
+    prev.push_back(prev_options_.clone());
+    opt.push_back(a.option);
+    actions.push_back(a.action);
+    lph.push_back(a.log_prob_high);
+    lpl.push_back(a.log_prob_low);
+    vh.push_back((a.option_probs * a.option_values).sum(-1));
+    vl.push_back(
+        a.option_values.gather(-1, a.option.unsqueeze(-1)).squeeze(-1));
+
+    torch::Tensor reward = torch::empty({envs});
+    torch::Tensor terminated = torch::zeros({envs}, torch::kBool);
+    torch::Tensor truncated = torch::zeros({envs}, torch::kBool);
+    torch::Tensor truncation_value = torch::zeros({envs});
+    std::vector<int64_t> truncated_rows;
+    for (int b = 0; b < envs; ++b) {
+      reward[b] = step.rewards[b];
+      episode_return_[b] += step.rewards[b];
+      ++episode_length_[b];
+      if (step.terminated[b] || step.truncated[b]) {
+        terminated[b] = static_cast<bool>(step.terminated[b]);
+        truncated[b] = static_cast<bool>(step.truncated[b]);
+        if (step.truncated[b]) truncated_rows.push_back(b);
+        r.episode_returns.push_back(episode_return_[b]);
+        r.episode_lengths.push_back(episode_length_[b]);
+        episode_return_[b] = 0.0;
+        episode_length_[b] = 0;
+      }
+    }
+    if (!truncated_rows.empty()) {
+      // The time limit cut these episodes: their last state still has a
+      // value, which the advantage must see.
+      const torch::Tensor rows = torch::tensor(truncated_rows, torch::kLong);
+      const torch::Tensor final_obs = policy.normalize(
+          to_tensor(step.final_observations).index_select(0, rows));
+      truncation_value.index_put_(
+          {rows},
+          high_level_value(policy, final_obs, a.option.index_select(0, rows)));
+    }
+    rew.push_back(reward);
+    term.push_back(terminated);
+    trunc.push_back(truncated);
+    tval.push_back(truncation_value);
+    // A new episode starts with the dummy previous option.
+    prev_options_ =
+        torch::where(terminated.logical_or(truncated),
+                     torch::full({envs}, n, torch::kLong), a.option);
+  }
+  r.observations = torch::cat(obs);
+  r.prev_options = torch::cat(prev);
+  r.options = torch::cat(opt);
+  r.actions = torch::cat(actions);
+  r.log_prob_high = torch::cat(lph);
+  r.log_prob_low = torch::cat(lpl);
+  r.value_high = torch::cat(vh);
+  r.value_low = torch::cat(vl);
+  r.env_rewards = torch::cat(rew);
+  r.terminated = torch::cat(term);
+  r.truncated = torch::cat(trunc);
+  r.truncation_value = torch::cat(tval);
+  r.last_value = high_level_value(
+      policy, policy.normalize(to_tensor(batch_.observations())),
+      prev_options_);
+  return r;
+}
+
+}  // namespace hairl

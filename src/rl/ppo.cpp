@@ -1,0 +1,210 @@
+#include "hairl/rl/ppo.h"
+
+#include <torch/torch.h>
+
+#include <stdexcept>
+
+#include "hairl/rl/gae.h"
+
+namespace hairl {
+
+void PpoConfig::validate() const {
+  auto require = [](bool ok, const std::string& message) {
+    if (!ok) throw std::invalid_argument("ppo config: " + message);
+  };
+  require(envs >= 1 && steps >= 1, "envs and steps must be positive");
+  require(epochs >= 1 && minibatch >= 1,
+          "epochs and minibatch must be positive");
+  require(gamma > 0 && gamma <= 1, "gamma must be in (0, 1]");
+  require(lambda >= 0 && lambda <= 1, "lambda must be in [0, 1]");
+  require(clip > 0, "clip must be positive");
+  require(lr_high > 0 && lr_low > 0 && lr_critic > 0,
+          "learning rates must be positive");
+  require(
+      lr_schedule == "linear" || lr_schedule == "constant",
+      "lr_schedule is '" + lr_schedule + "'; expected 'linear' or 'constant'");
+  require(max_grad_norm > 0, "max_grad_norm must be positive");
+  require(value_clip >= 0 && target_kl >= 0 && entropy_high >= 0 &&
+              entropy_low >= 0,
+          "value_clip, target_kl and entropy weights must be >= 0");
+}
+
+struct Ppo::Optimizers {
+  std::unique_ptr<torch::optim::Adam> high, low, critic;
+  std::vector<torch::Tensor> high_params, low_params, critic_params;
+};
+
+namespace {
+std::unique_ptr<torch::optim::Adam> make_adam(
+    const std::vector<torch::Tensor>& params, double lr, double eps) {
+  if (params.empty()) return nullptr;
+  return std::make_unique<torch::optim::Adam>(
+      params, torch::optim::AdamOptions(lr).eps(eps));
+}
+
+void set_lr(torch::optim::Adam* optimizer, double lr) {
+  if (!optimizer) return;
+  for (auto& group : optimizer->param_groups()) {
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+  }
+}
+
+torch::Tensor clipped_surrogate(const torch::Tensor& log_prob,
+                                const torch::Tensor& old_log_prob,
+                                const torch::Tensor& advantages, double clip) {
+  const torch::Tensor ratio = (log_prob - old_log_prob).exp();
+  return -torch::min(ratio * advantages,
+                     ratio.clamp(1.0 - clip, 1.0 + clip) * advantages)
+              .mean();
+}
+
+torch::Tensor normalized(const torch::Tensor& x) {
+  return (x - x.mean()) / (x.std() + 1e-8);
+}
+}  // namespace
+
+Ppo::Ppo(Policy policy, PpoConfig config)
+    : policy_(std::move(policy)),
+      config_(std::move(config)),
+      optimizers_(std::make_unique<Optimizers>()) {
+  config_.validate();
+  optimizers_->high_params = policy_->high_level_parameters();
+  optimizers_->low_params = policy_->low_level_parameters();
+  optimizers_->critic_params = policy_->critic_parameters();
+  optimizers_->high =
+      make_adam(optimizers_->high_params, config_.lr_high, config_.adam_eps);
+  optimizers_->low =
+      make_adam(optimizers_->low_params, config_.lr_low, config_.adam_eps);
+  optimizers_->critic = make_adam(optimizers_->critic_params, config_.lr_critic,
+                                  config_.adam_eps);
+}
+
+Ppo::~Ppo() = default;
+
+PpoStats Ppo::update(const Rollout& rollout, const torch::Tensor& rewards,
+                     double progress) {
+  const double scale =
+      config_.lr_schedule == "linear" ? std::max(0.0, 1.0 - progress) : 1.0;
+  set_lr(optimizers_->high.get(), config_.lr_high * scale);
+  set_lr(optimizers_->low.get(), config_.lr_low * scale);
+  set_lr(optimizers_->critic.get(), config_.lr_critic * scale);
+
+  // A truncated episode's last state keeps its value: r + gamma V(s_final).
+  const torch::Tensor learning_rewards =
+      rewards + config_.gamma * rollout.truncation_value;
+  const torch::Tensor episode_end =
+      rollout.terminated.logical_or(rollout.truncated);
+  const Advantages high = compute_gae(
+      learning_rewards, rollout.value_high, episode_end, rollout.last_value,
+      rollout.steps, rollout.envs, config_.gamma, config_.lambda);
+  const Advantages low = compute_gae(
+      learning_rewards, rollout.value_low, episode_end, rollout.last_value,
+      rollout.steps, rollout.envs, config_.gamma, config_.lambda);
+  const double returns_std = low.returns.std().item<double>();
+  const bool has_high_level = optimizers_->high != nullptr;
+
+  PpoStats stats;
+  int minibatches = 0;
+  const int64_t total = rollout.observations.size(0);
+  policy_->train();
+  for (int epoch = 0; epoch < config_.epochs; ++epoch) {
+    const torch::Tensor order = torch::randperm(total, torch::kLong);
+    double epoch_kl = 0;
+    int epoch_batches = 0;
+    for (int64_t start = 0; start < total; start += config_.minibatch) {
+      const torch::Tensor idx = order.narrow(
+          0, start, std::min<int64_t>(config_.minibatch, total - start));
+      const PolicyEvaluation ev =
+          evaluate(*policy_, rollout.observations.index_select(0, idx),
+                   rollout.prev_options.index_select(0, idx),
+                   rollout.options.index_select(0, idx),
+                   rollout.actions.index_select(0, idx));
+
+      const torch::Tensor old_low = rollout.log_prob_low.index_select(0, idx);
+      torch::Tensor loss_low =
+          clipped_surrogate(ev.log_prob_low, old_low,
+                            normalized(low.advantages.index_select(0, idx)),
+                            config_.clip) -
+          config_.entropy_low * ev.entropy_low.mean();
+      torch::Tensor loss_high = torch::zeros({});
+      if (has_high_level) {
+        loss_high =
+            clipped_surrogate(ev.log_prob_high,
+                              rollout.log_prob_high.index_select(0, idx),
+                              normalized(high.advantages.index_select(0, idx)),
+                              config_.clip) -
+            config_.entropy_high * ev.entropy_high.mean();
+      }
+      const torch::Tensor q =
+          ev.option_values
+              .gather(-1, rollout.options.index_select(0, idx).unsqueeze(-1))
+              .squeeze(-1);
+      const torch::Tensor target = low.returns.index_select(0, idx);
+      torch::Tensor loss_value = (q - target).pow(2);
+      if (config_.value_clip > 0) {
+        const torch::Tensor old_q = rollout.value_low.index_select(0, idx);
+        const double limit = config_.value_clip * returns_std;
+        const torch::Tensor clipped_q =
+            old_q + (q - old_q).clamp(-limit, limit);
+        loss_value = torch::max(loss_value, (clipped_q - target).pow(2));
+      }
+      loss_value = loss_value.mean();
+
+      for (auto* opt : {optimizers_->high.get(), optimizers_->low.get(),
+                        optimizers_->critic.get()}) {
+        if (opt) opt->zero_grad();
+      }
+      (loss_high + loss_low + loss_value).backward();
+      if (has_high_level) {
+        torch::nn::utils::clip_grad_norm_(optimizers_->high_params,
+                                          config_.max_grad_norm);
+        optimizers_->high->step();
+      }
+      torch::nn::utils::clip_grad_norm_(optimizers_->low_params,
+                                        config_.max_grad_norm);
+      optimizers_->low->step();
+      torch::nn::utils::clip_grad_norm_(optimizers_->critic_params,
+                                        config_.max_grad_norm);
+      optimizers_->critic->step();
+
+      {
+        torch::NoGradGuard no_grad;
+        const torch::Tensor log_ratio = ev.log_prob_low - old_low;
+        // The low-energy KL estimator (ratio - 1) - log ratio.
+        const double kl =
+            ((log_ratio.exp() - 1) - log_ratio).mean().item<double>();
+        epoch_kl += kl;
+        ++epoch_batches;
+        stats.approx_kl += kl;
+        stats.clip_fraction += ((log_ratio.exp() - 1).abs() > config_.clip)
+                                   .to(torch::kFloat)
+                                   .mean()
+                                   .item<double>();
+        stats.loss_high += loss_high.item<double>();
+        stats.loss_low += loss_low.item<double>();
+        stats.loss_value += loss_value.item<double>();
+        stats.entropy_high += ev.entropy_high.mean().item<double>();
+        stats.entropy_low += ev.entropy_low.mean().item<double>();
+        ++minibatches;
+      }
+    }
+    stats.epochs_run = epoch + 1;
+    if (config_.target_kl > 0 && epoch_kl / epoch_batches > config_.target_kl)
+      break;
+  }
+  policy_->eval();
+  for (double* s : {&stats.loss_high, &stats.loss_low, &stats.loss_value,
+                    &stats.entropy_high, &stats.entropy_low, &stats.approx_kl,
+                    &stats.clip_fraction}) {
+    *s /= std::max(1, minibatches);
+  }
+  const double var_returns = low.returns.var().item<double>();
+  stats.explained_variance =
+      var_returns > 0
+          ? 1.0 - (low.returns - rollout.value_low).var().item<double>() /
+                      var_returns
+          : 0.0;
+  return stats;
+}
+
+}  // namespace hairl

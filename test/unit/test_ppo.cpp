@@ -1,0 +1,136 @@
+// GAE, reward scaling, rollouts and PPO learning a tiny task.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include "hairl/rl/collector.h"
+#include "hairl/rl/evaluation.h"
+#include "hairl/rl/gae.h"
+#include "hairl/rl/ppo.h"
+#include "hairl/rl/reward_scaler.h"
+#include "point_task.h"
+
+namespace hairl {
+namespace {
+
+TEST(Gae, MatchesAHandComputationAndCutsAtEpisodeEnds) {
+  // One environment, 4 steps, the episode ends after step 1.
+  const torch::Tensor rewards = torch::tensor({1.0, 2.0, 3.0, 4.0});
+  const torch::Tensor values = torch::tensor({0.5, 0.25, 1.0, 2.0});
+  const torch::Tensor ends = torch::tensor({false, true, false, false});
+  const torch::Tensor last = torch::tensor({10.0});
+  const double g = 0.9, l = 0.8;
+  const Advantages a = compute_gae(rewards, values, ends, last, 4, 1, g, l);
+  const double d3 = 4.0 + g * 10.0 - 2.0;
+  const double d2 = 3.0 + g * 2.0 - 1.0;
+  const double d1 = 2.0 - 0.25;  // ended: no bootstrap
+  const double d0 = 1.0 + g * 0.25 - 0.5;
+  const double a3 = d3, a2 = d2 + g * l * a3, a1 = d1, a0 = d0 + g * l * a1;
+  EXPECT_NEAR(a.advantages[0].item<double>(), a0, 1e-5);
+  EXPECT_NEAR(a.advantages[1].item<double>(), a1, 1e-5);
+  EXPECT_NEAR(a.advantages[2].item<double>(), a2, 1e-5);
+  EXPECT_NEAR(a.advantages[3].item<double>(), a3, 1e-5);
+  EXPECT_NEAR(a.returns[2].item<double>(), a2 + 1.0, 1e-5);
+}
+
+TEST(Gae, KeepsEnvironmentsApart) {
+  // Two environments interleaved time-major: each sees only its own values.
+  const torch::Tensor rewards = torch::tensor({1.0, 0.0, 1.0, 0.0});
+  const torch::Tensor values = torch::zeros({4});
+  const torch::Tensor ends = torch::zeros({4}, torch::kBool);
+  const Advantages a = compute_gae(rewards, values, ends,
+                                   torch::tensor({0.0, 5.0}), 2, 2, 1.0, 1.0);
+  EXPECT_NEAR(a.advantages[0].item<double>(), 2.0, 1e-6);  // env 0: 1 + 1
+  EXPECT_NEAR(a.advantages[1].item<double>(), 5.0, 1e-6);  // env 1: bootstrap 5
+}
+
+TEST(RewardScaler, DividesByTheDiscountedReturnsSpread) {
+  RewardScaler scaler(1, 0.0);  // gamma 0: the returns are the rewards
+  const torch::Tensor r = torch::tensor({2.0, -2.0, 2.0, -2.0});
+  const torch::Tensor scaled =
+      scaler.scale(r, torch::zeros({4}, torch::kBool), 4);
+  EXPECT_NEAR(scaled[0].item<double>(), 1.0, 1e-4);  // std of +-2 is 2
+  EXPECT_NEAR(scaled[1].item<double>(), -1.0, 1e-4);
+}
+
+TEST(Collector, RecordsTruncationValuesAndEpisodeStarts) {
+  auto f = test::point_reach();
+  torch::manual_seed(0);
+  PolicyConfig config;
+  config.options = 2;
+  config.embedding = 4;
+  config.actor_hidden = {8};
+  config.critic_hidden = {8};
+  Policy policy = make_policy(2, 1, config);
+  Collector collector(f.model, f.task, 3, 1);
+  const Rollout r = collector.collect(*policy, 60, true, true);
+  ASSERT_EQ(r.observations.size(0), 180);
+  // The horizon is 50: every environment is truncated once, at step 49.
+  EXPECT_EQ(r.truncated.sum().item<int64_t>(), 3);
+  EXPECT_EQ(r.terminated.sum().item<int64_t>(), 0);
+  for (int b = 0; b < 3; ++b) {
+    EXPECT_TRUE(r.truncated[49 * 3 + b].item<bool>());
+    EXPECT_NE(r.truncation_value[49 * 3 + b].item<double>(), 0.0);
+    // Steps 0 and 50 start episodes: previous option is the dummy N = 2.
+    EXPECT_EQ(r.prev_options[b].item<int64_t>(), 2);
+    EXPECT_EQ(r.prev_options[50 * 3 + b].item<int64_t>(), 2);
+    EXPECT_EQ(r.prev_options[51 * 3 + b].item<int64_t>(),
+              r.options[50 * 3 + b].item<int64_t>());
+  }
+  EXPECT_EQ(r.episode_lengths, (std::vector<int>{50, 50, 50}));
+}
+
+// Trains on the point task; returns the deterministic evaluation return.
+double train_point(const std::string& kind, uint64_t seed, int iterations,
+                   double* before = nullptr) {
+  auto f = test::point_reach();
+  torch::manual_seed(seed);
+  PolicyConfig config;
+  config.kind = kind;
+  config.options = 2;
+  config.embedding = 8;
+  config.actor_hidden = {32, 32};
+  config.critic_hidden = {32, 32};
+  config.log_std = "parameter";
+  Policy policy = make_policy(2, 1, config);
+  PpoConfig ppo_config;
+  ppo_config.envs = 4;
+  ppo_config.steps = 128;
+  ppo_config.minibatch = 128;
+  ppo_config.lr_low = ppo_config.lr_high = ppo_config.lr_critic = 1e-3;
+  ppo_config.normalize_rewards = false;
+  Ppo ppo(policy, ppo_config);
+  Collector collector(f.model, f.task, ppo_config.envs, seed);
+  if (before)
+    *before = evaluate_policy(*policy, f.model, f.task, 10, 99, true).mean();
+  for (int it = 0; it < iterations; ++it) {
+    const Rollout r = collector.collect(*policy, ppo_config.steps, true, true);
+    ppo.update(r, r.env_rewards, double(it) / iterations);
+  }
+  return evaluate_policy(*policy, f.model, f.task, 10, 99, true).mean();
+}
+
+// Measured over seeds 0-4 (see README): untrained returns lie near -25,
+// trained ones near -6 for both kinds. The bound leaves a wide margin.
+TEST(Ppo, FlatPolicyLearnsToReachTheGoal) {
+  for (uint64_t seed : {1, 2}) {
+    double before = 0;
+    const double after = train_point("flat", seed, 30, &before);
+    EXPECT_GT(after, -12.0)
+        << "seed " << seed << " (untrained " << before << ")";
+    EXPECT_GT(after, before + 5.0) << "seed " << seed;
+  }
+}
+
+TEST(Ppo, TwoLevelPolicyLearnsToReachTheGoal) {
+  double before = 0;
+  const double after = train_point("option", 3, 30, &before);
+  EXPECT_GT(after, -12.0) << "untrained " << before;
+  EXPECT_GT(after, before + 5.0);
+}
+
+TEST(Ppo, OneSeedFixesTheRun) {
+  EXPECT_EQ(train_point("option", 7, 3), train_point("option", 7, 3));
+}
+
+}  // namespace
+}  // namespace hairl
