@@ -21,8 +21,9 @@ find_package(mujoco REQUIRED)
 find_package(Torch REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-add_message_files(FILES Observation.msg Action.msg)
-add_service_files(FILES Reset.srv Step.srv GetInfo.srv)
+add_message_files(FILES Action.msg Observation.msg OptionSwitch.msg)
+add_service_files(FILES GetInfo.srv LoadCheckpoint.srv Reset.srv SetOption.srv
+  Step.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 # Downstream catkin packages get MuJoCo's and Eigen's paths through catkin.
@@ -78,13 +79,25 @@ target_include_directories(sim_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim_node hairl_sim ${catkin_LIBRARIES})
 add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
 
+add_executable(policy_node src/nodes/policy_node.cpp)
+target_include_directories(policy_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(policy_node hairl_learning ${catkin_LIBRARIES})
+add_dependencies(policy_node ${PROJECT_NAME}_generate_messages_cpp)
+
 # Benchmarks (make bench).
 add_executable(hairl_bench src/tools/hairl_bench.cpp)
 target_link_libraries(hairl_bench hairl_sim)
+add_executable(hairl_bench_policy src/tools/hairl_bench_policy.cpp)
+target_link_libraries(hairl_bench_policy hairl_learning)
 add_executable(hairl_bench_ros src/tools/hairl_bench_ros.cpp)
 target_include_directories(hairl_bench_ros PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_bench_ros ${catkin_LIBRARIES})
 add_dependencies(hairl_bench_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(watch_episodes src/tools/watch_episodes.cpp)
+target_include_directories(watch_episodes PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(watch_episodes ${catkin_LIBRARIES})
+add_dependencies(watch_episodes ${PROJECT_NAME}_generate_messages_cpp)
 
 # Expert training (PPO on the true reward).
 add_executable(train_expert src/tools/train_expert.cpp)
@@ -98,13 +111,13 @@ target_include_directories(sim_demo PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim_demo ${catkin_LIBRARIES})
 add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 
-install(TARGETS hairl_sim hairl_learning sim_node hairl_bench hairl_bench_ros
-  sim_demo train_expert
+install(TARGETS hairl_sim hairl_learning sim_node policy_node hairl_bench
+  hairl_bench_policy hairl_bench_ros sim_demo train_expert watch_episodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/hairl/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch config models
+install(DIRECTORY config data launch models
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -147,4 +160,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sim_node ${catkin_LIBRARIES})
   add_dependencies(test_sim_node sim_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/ros/sim_node_realtime.test DEPENDENCIES test_sim_node)
+
+  add_rostest_gtest(test_policy_node test/ros/deploy.test
+    test/ros/test_policy_node.cpp)
+  target_include_directories(test_policy_node PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_policy_node hairl_learning ${catkin_LIBRARIES})
+  target_precompile_headers(test_policy_node REUSE_FROM hairl_learning)
+  add_dependencies(test_policy_node sim_node policy_node
+    ${PROJECT_NAME}_generate_messages_cpp)
 endif()

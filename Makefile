@@ -2,10 +2,11 @@
 #   make run     the main job (today: the simulator with a scripted demo)
 #   make test    every test (library gtests and node rostests)
 #   make bench   the benchmarks
+#   make bench-learn  long learning runs (experts), results in bench/results/
 #   make format  clang-format over every C++ file
 SHELL := /bin/bash
 
-.PHONY: all setup build test run bench format
+.PHONY: all setup build test run bench bench-learn format
 all: build
 
 setup:
@@ -21,7 +22,10 @@ run: build
 	@bash scripts/run.sh
 
 bench: build
-	@bash bench/sim_bench.sh
+	@bash bench/bench.sh
+
+bench-learn: build
+	@bash bench/train_experts.sh
 
 format:
 	@clang-format -i $$(find src include test -name '*.cpp' -o -name '*.h')

@@ -17,10 +17,10 @@ OptionPolicyImpl::OptionPolicyImpl(int observation_size, int action_size,
                                      torch::nn::Linear(observation_size, e));
   state_norm_ = register_module(
       "state_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({e})));
-  attention_ = register_module(
-      "attention", torch::nn::MultiheadAttention(
-                       torch::nn::MultiheadAttentionOptions(e, config_.heads)
-                           .dropout(config_.dropout)));
+  query_ = register_module("query", torch::nn::Linear(e, e));
+  key_ = register_module("key", torch::nn::Linear(e, e));
+  value_ = register_module("value", torch::nn::Linear(e, e));
+  attention_out_ = register_module("attention_out", torch::nn::Linear(e, e));
   attention_dropout_ =
       register_module("attention_dropout", torch::nn::Dropout(config_.dropout));
   attention_norm_ = register_module(
@@ -53,28 +53,40 @@ OptionPolicyImpl::OptionPolicyImpl(int observation_size, int action_size,
 torch::Tensor OptionPolicyImpl::option_logits(
     const torch::Tensor& normalized, const torch::Tensor& prev_option) {
   const int64_t batch = normalized.size(0);
-  const int n = config_.options;
+  const int64_t n = config_.options;
+  const int64_t e = config_.embedding;
+  const int64_t heads = config_.heads;
+  const int64_t width = e / heads;
   const torch::Tensor is_initial = prev_option.eq(n).unsqueeze(-1);
-  const torch::Tensor prev = prev_option.clamp_max(n - 1);
+  // Rows at an episode's start take the initial-option MLP; a batch of only
+  // such rows (or of none) computes one branch.
+  const bool any_initial = is_initial.any().item<bool>();
+  if (any_initial && is_initial.all().item<bool>()) {
+    return initial_->forward(normalized);
+  }
 
   const torch::Tensor state =
       state_norm_(torch::relu(state_embedding_(normalized)));
-  const torch::Tensor prev_row = context_.detach().index_select(0, prev);
-  // (tokens = 2, batch, E) queries over (N, batch, E) keys and values: every
-  // row attends over all N options, whatever the batch size.
-  const torch::Tensor query = torch::stack({state, prev_row}, 0);
-  const torch::Tensor keys =
-      context_.unsqueeze(1).expand({n, batch, context_.size(1)});
-  const torch::Tensor attended =
-      std::get<0>(attention_->forward(query, keys, keys,
-                                      /*key_padding_mask=*/{},
-                                      /*need_weights=*/false));
-  torch::Tensor x = attention_norm_(query + attention_dropout_(attended));
-  const torch::Tensor ff = feed_forward_out_(
-      feed_forward_dropout_(torch::relu(feed_forward_in_(x))));
-  x = feed_forward_norm_(x + ff);
-  const torch::Tensor logits =
-      logits_(x.permute({1, 0, 2}).reshape({batch, -1}));
+  const torch::Tensor prev_row =
+      context_.detach().index_select(0, prev_option.clamp_max(n - 1));
+  // Two query tokens per row, (B, 2, E), attend over all N option rows.
+  const torch::Tensor tokens = torch::stack({state, prev_row}, 1);
+  const torch::Tensor q =
+      query_(tokens).view({batch, 2, heads, width}).transpose(1, 2);
+  const torch::Tensor k =
+      key_(context_).view({n, heads, width}).permute({1, 2, 0});
+  const torch::Tensor v =
+      value_(context_).view({n, heads, width}).transpose(0, 1);
+  const torch::Tensor weights = attention_dropout_(
+      torch::softmax(torch::matmul(q, k) / std::sqrt(double(width)), -1));
+  const torch::Tensor attended = attention_out_(
+      torch::matmul(weights, v).transpose(1, 2).reshape({batch, 2, e}));
+  // Post-norm transformer block.
+  torch::Tensor x = attention_norm_(tokens + attended);
+  x = feed_forward_norm_(x + feed_forward_dropout_(feed_forward_out_(
+                                 torch::relu(feed_forward_in_(x)))));
+  const torch::Tensor logits = logits_(x.reshape({batch, 2 * e}));
+  if (!any_initial) return logits;
   return torch::where(is_initial, initial_->forward(normalized), logits);
 }
 
@@ -92,10 +104,10 @@ torch::Tensor OptionPolicyImpl::option_values(const torch::Tensor& normalized) {
 std::vector<torch::Tensor> OptionPolicyImpl::high_level_parameters() {
   std::vector<torch::Tensor> params = {context_};
   for (auto* module : std::vector<torch::nn::Module*>{
-           state_embedding_.get(), state_norm_.get(), attention_.get(),
-           attention_norm_.get(), feed_forward_in_.get(),
-           feed_forward_out_.get(), feed_forward_norm_.get(), logits_.get(),
-           initial_.get()}) {
+           state_embedding_.get(), state_norm_.get(), query_.get(), key_.get(),
+           value_.get(), attention_out_.get(), attention_norm_.get(),
+           feed_forward_in_.get(), feed_forward_out_.get(),
+           feed_forward_norm_.get(), logits_.get(), initial_.get()}) {
     for (const auto& p : module->parameters()) params.push_back(p);
   }
   return params;

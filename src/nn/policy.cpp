@@ -163,7 +163,6 @@ PolicyAction act(PolicyImpl& policy, const torch::Tensor& normalized,
                                 torch::randn(gaussian.mean.sizes(), generator,
                                              gaussian.mean.options());
   out.log_prob_low = gaussian_log_prob(gaussian, out.action);
-  out.option_values = policy.option_values(normalized);
   if (was_training) policy.train();
   return out;
 }

@@ -61,6 +61,7 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
     if (update_normalizer) policy.update_normalizer(raw);
     const torch::Tensor normalized = policy.normalize(raw);
     const PolicyAction a = act(policy, normalized, prev_options_, false);
+    const torch::Tensor q = policy.option_values(normalized);
     torch::Tensor sent = a.action;
     if (clip_actions) sent = torch::max(torch::min(sent, high), low);
     const torch::Tensor sent_double = sent.to(torch::kDouble).contiguous();
@@ -75,9 +76,8 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
     actions.push_back(a.action);
     lph.push_back(a.log_prob_high);
     lpl.push_back(a.log_prob_low);
-    vh.push_back((a.option_probs * a.option_values).sum(-1));
-    vl.push_back(
-        a.option_values.gather(-1, a.option.unsqueeze(-1)).squeeze(-1));
+    vh.push_back((a.option_probs * q).sum(-1));
+    vl.push_back(q.gather(-1, a.option.unsqueeze(-1)).squeeze(-1));
 
     torch::Tensor reward = torch::empty({envs});
     torch::Tensor terminated = torch::zeros({envs}, torch::kBool);

@@ -1,10 +1,10 @@
 #include "hairl/rl/expert_training.h"
 
-#include <sys/stat.h>
 #include <torch/torch.h>
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 
 #include "hairl/io/checkpoint.h"
@@ -51,7 +51,7 @@ ExpertResult train_expert(
     const std::function<void(const ExpertProgress&)>& progress) {
   torch::set_num_threads(config.threads);
   torch::manual_seed(config.seed);
-  ::mkdir(output_dir.c_str(), 0755);
+  std::filesystem::create_directories(output_dir);
 
   std::shared_ptr<const Task> task = make_task(config.task);
   ModelPtr model = load_model(model_dir + "/" + task->model_file());

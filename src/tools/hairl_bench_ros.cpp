@@ -11,17 +11,29 @@
 #include <hairl/Step.h>
 #include <ros/ros.h>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <functional>
 #include <mutex>
 #include <random>
+#include <thread>
 
 namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+bool wait_until(const std::function<bool()>& done, double seconds) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  while (Clock::now() < deadline) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return done();
 }
 
 void print_row(const char* what, double rate, double raw_env_rate) {
@@ -32,6 +44,30 @@ void print_row(const char* what, double rate, double raw_env_rate) {
     std::printf("%-34s %14.0f\n", what, rate);
   }
 }
+// Counts observations of the running sim <-> policy loop.
+int bench_deploy(ros::NodeHandle& nh, int steps) {
+  std::atomic<int> received{0};
+  ros::Subscriber sub = nh.subscribe<hairl::Observation>(
+      "observation", 1000,
+      [&](const hairl::Observation::ConstPtr&) { ++received; },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  if (!wait_until([&] { return received > 100; }, 30.0)) {
+    std::fprintf(stderr, "no deploy loop running (observations: %d)\n",
+                 received.load());
+    return 1;
+  }
+  const int start_count = received;
+  const auto start = Clock::now();
+  wait_until([&] { return received - start_count >= steps; }, 60.0);
+  const double rate = (received - start_count) / seconds_since(start);
+  std::printf("deploy loop sim_node <-> policy_node (lockstep)\n");
+  print_row("closed-loop env steps", rate, 0.0);
+  std::printf("target >= 1000 env steps/s: %s\n",
+              rate >= 1000 ? "met" : "NOT met");
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,6 +76,13 @@ int main(int argc, char** argv) {
   const int steps = pnh.param("steps", 5000);
   const double raw_env_rate = pnh.param("raw_env_rate", 0.0);
   const std::string sim = pnh.param<std::string>("sim", "/sim_node");
+  const std::string mode = pnh.param<std::string>("mode", "lockstep");
+  if (mode == "deploy") return bench_deploy(nh, steps);
+  if (mode != "lockstep") {
+    std::fprintf(stderr, "_mode is '%s'; expected lockstep or deploy\n",
+                 mode.c_str());
+    return 2;
+  }
 
   if (!ros::service::waitForService(sim + "/get_info", ros::Duration(30))) {
     std::fprintf(stderr, "no %s/get_info service after 30 s\n", sim.c_str());

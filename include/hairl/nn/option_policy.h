@@ -11,7 +11,6 @@
 // Critic Q(S, Z): an MLP with one output per option.
 #pragma once
 
-#include <torch/nn/modules/activation.h>
 #include <torch/nn/modules/dropout.h>
 #include <torch/nn/modules/linear.h>
 #include <torch/nn/modules/normalization.h>
@@ -44,7 +43,10 @@ class OptionPolicyImpl : public PolicyImpl {
   // High level.
   torch::nn::Linear state_embedding_{nullptr};
   torch::nn::LayerNorm state_norm_{nullptr};
-  torch::nn::MultiheadAttention attention_{nullptr};
+  // Multi-head attention, written out: the keys and values are the same N
+  // rows for every batch element, so they are projected once per call.
+  torch::nn::Linear query_{nullptr}, key_{nullptr}, value_{nullptr},
+      attention_out_{nullptr};
   torch::nn::Dropout attention_dropout_{nullptr};
   torch::nn::LayerNorm attention_norm_{nullptr};
   torch::nn::Linear feed_forward_in_{nullptr}, feed_forward_out_{nullptr};

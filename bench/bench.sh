@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# make bench: simulation speed on Hopper, every figure a ratio to raw MuJoCo
-# measured in the same run. Writes the table to bench/results/sim_bench.txt too.
+# make bench: simulation and deployment speed on Hopper, in one run: raw
+# MuJoCo, Env and EnvBatch (ratios to raw MuJoCo), ROS lockstep, policy
+# inference latency and the deployed sim <-> policy loop. Writes the tables
+# to bench/results/bench.txt too.
 set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
 out="$repo/bench/results"
@@ -21,5 +23,14 @@ rate_file=$(mktemp)
   trap 'kill -INT $launch 2>/dev/null; wait $launch 2>/dev/null || true' EXIT
   until rosparam get /run_id > /dev/null 2>&1; do sleep 0.2; done
   rosrun hairl hairl_bench_ros _steps:=5000 _raw_env_rate:="$raw_env_rate"
-} | tee "$out/sim_bench.txt"
+  kill -INT $launch; wait $launch || true
+  echo
+  rosrun hairl hairl_bench_policy --calls 20000
+  echo
+  roslaunch -p "$port" hairl deploy.launch task:=hopper use_sim_time:=false \
+    > "$ROS_HOME/bench_deploy.log" 2>&1 &
+  launch=$!
+  until rosparam get /run_id > /dev/null 2>&1; do sleep 0.2; done
+  rosrun hairl hairl_bench_ros _mode:=deploy _steps:=5000
+} | tee "$out/bench.txt"
 rm -f "$rate_file"
