@@ -147,10 +147,13 @@ PolicyAction act(PolicyImpl& policy, const torch::Tensor& normalized,
   } else if (deterministic) {
     out.option = log_probs.argmax(-1);
   } else {
-    // Exactly softmax(logits): the reference's Gumbel-softmax followed by
-    // multinomial sampling is not.
-    out.option =
-        torch::multinomial(out.option_probs, 1, false, generator).squeeze(-1);
+    // Exactly softmax(logits), by inverse-CDF sampling (the reference's
+    // Gumbel-softmax followed by multinomial sampling is not exact).
+    const torch::Tensor u = torch::rand({normalized.size(0), 1}, generator,
+                                        out.option_probs.options());
+    out.option = (out.option_probs.cumsum(-1) < u)
+                     .sum(-1)
+                     .clamp_max(out.option_probs.size(-1) - 1);
   }
   out.log_prob_high =
       log_probs.gather(-1, out.option.unsqueeze(-1)).squeeze(-1);

@@ -10,8 +10,8 @@ torch::Tensor to_tensor(const RowMatrix& m) {
                           torch::kDouble)
       .to(torch::kFloat);
 }
-}  // namespace
 
+// V(S, Z_prev) = sum_Z pi_theta(Z | S, Z_prev) Q(S, Z) without gradient.
 torch::Tensor high_level_value(PolicyImpl& policy,
                                const torch::Tensor& normalized,
                                const torch::Tensor& prev_option) {
@@ -25,6 +25,7 @@ torch::Tensor high_level_value(PolicyImpl& policy,
   if (was_training) policy.train();
   return value;
 }
+}  // namespace
 
 Collector::Collector(ModelPtr model, std::shared_ptr<const Task> task, int envs,
                      uint64_t seed)

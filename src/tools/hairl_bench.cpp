@@ -120,27 +120,50 @@ int main(int argc, char** argv) {
   std::printf("%-34s %14.0f %17.3f x %d\n", "env step (frame skip)", env_rate,
               raw_env_rate / env_rate, skip);
 
+  // Batches: timed against a raw replay of exactly the physics they did.
   for (int count : {1, 8, 64}) {
     hairl::EnvBatch batch(model, task, count, 0);
-    hairl::Rng rng(7);
     hairl::RowMatrix actions(count, batch.action_size());
-    batch.reset();
     const int batch_steps = std::max(1, steps / count);
-    double best = 1e300;
+    const mjModel& m = *model;
+    double best = 1e300, best_replay = 1e300;
     for (int round = 0; round < 3; ++round) {
-      const auto start = Clock::now();
-      for (int k = 0; k < batch_steps; ++k) {
-        for (int i = 0; i < actions.size(); ++i) {
-          actions.data()[i] = rng.uniform(-1.0, 1.0);
-        }
-        batch.step(actions);
+      hairl::Rng rng(7);
+      std::vector<Recording> recs(count);
+      auto record_start = [&](int i) {
+        const mjData& d = batch.env(i).data();
+        recs[i].start_qpos.emplace_back(d.qpos, d.qpos + m.nq);
+        recs[i].start_qvel.emplace_back(d.qvel, d.qvel + m.nv);
+        recs[i].actions.emplace_back();
+      };
+      batch.reset();
+      for (int i = 0; i < count; ++i) record_start(i);
+      std::vector<hairl::RowMatrix> all_actions(batch_steps, actions);
+      for (auto& a : all_actions) {
+        for (int i = 0; i < a.size(); ++i) a.data()[i] = rng.uniform(-1.0, 1.0);
       }
+      const auto start = Clock::now();
+      for (const auto& a : all_actions) batch.step(a);
       best = std::min(best, seconds_since(start));
+      // Re-run untimed to record what each environment did.
+      batch.reset();
+      for (const auto& a : all_actions) {
+        const hairl::BatchStep& step = batch.step(a);
+        for (int i = 0; i < count; ++i) {
+          recs[i].actions.back().push_back(a.row(i).transpose());
+          if (step.terminated[i] || step.truncated[i]) record_start(i);
+        }
+      }
+      mjData* replay = mj_makeData(model.get());
+      const auto replay_start = Clock::now();
+      for (const auto& rec : recs) time_raw(model.get(), replay, rec, skip);
+      best_replay = std::min(best_replay, seconds_since(replay_start));
+      mj_deleteData(replay);
     }
     const double rate = batch_steps * count / best;
     char label[64];
     std::snprintf(label, sizeof(label), "batch of %d envs (env steps)", count);
-    std::printf("%-34s %14.0f %17.3f x %d\n", label, rate, raw_env_rate / rate,
+    std::printf("%-34s %14.0f %17.3f x %d\n", label, rate, best / best_replay,
                 skip);
   }
   if (!rate_file.empty()) {

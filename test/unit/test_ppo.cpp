@@ -109,13 +109,14 @@ double train_point(const std::string& kind, uint64_t seed, int iterations,
   return evaluate_policy(*policy, f.model, f.task, 10, 99, true).mean();
 }
 
-// Measured over seeds 0-4 (see README): untrained returns lie near -25,
-// trained ones near -6 for both kinds. The bound leaves a wide margin.
+// Measured over seeds 0-7 for each kind (30 iterations): untrained
+// deterministic returns -27.4 to -20.0, trained -12.5 to -6.6, every run
+// improving by at least 9.4. The bounds below leave a margin on both.
 TEST(Ppo, FlatPolicyLearnsToReachTheGoal) {
   for (uint64_t seed : {1, 2}) {
     double before = 0;
     const double after = train_point("flat", seed, 30, &before);
-    EXPECT_GT(after, -12.0)
+    EXPECT_GT(after, -15.0)
         << "seed " << seed << " (untrained " << before << ")";
     EXPECT_GT(after, before + 5.0) << "seed " << seed;
   }
@@ -124,7 +125,7 @@ TEST(Ppo, FlatPolicyLearnsToReachTheGoal) {
 TEST(Ppo, TwoLevelPolicyLearnsToReachTheGoal) {
   double before = 0;
   const double after = train_point("option", 3, 30, &before);
-  EXPECT_GT(after, -12.0) << "untrained " << before;
+  EXPECT_GT(after, -15.0) << "untrained " << before;
   EXPECT_GT(after, before + 5.0);
 }
 

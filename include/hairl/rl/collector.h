@@ -36,9 +36,4 @@ class Collector {
   std::vector<int> episode_length_;
 };
 
-// V(S, Z_prev) = sum_Z pi_theta(Z | S, Z_prev) Q(S, Z) without gradient.
-torch::Tensor high_level_value(PolicyImpl& policy,
-                               const torch::Tensor& normalized,
-                               const torch::Tensor& prev_option);
-
 }  // namespace hairl

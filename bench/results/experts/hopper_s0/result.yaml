@@ -1,0 +1,11 @@
+task: hopper
+seed: 0
+env_steps: 3002368
+seconds: 571.725
+steps_per_second: 5251.42
+checkpoint: /work/main/bench/results/experts/hopper_s0/expert.pt
+eval_episodes: 10
+eval_mean: 3591.42
+eval_std: 3.10807
+eval_min: 3586.16
+eval_max: 3596.33

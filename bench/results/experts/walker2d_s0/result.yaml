@@ -1,0 +1,11 @@
+task: walker2d
+seed: 0
+env_steps: 3002368
+seconds: 733.126
+steps_per_second: 4095.3
+checkpoint: /work/main/bench/results/experts/walker2d_s0/expert.pt
+eval_episodes: 10
+eval_mean: 5209.49
+eval_std: 33.7949
+eval_min: 5148.42
+eval_max: 5248.83
