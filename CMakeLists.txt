@@ -152,8 +152,8 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/main.cpp)
   target_link_libraries(test_learning hairl_learning)
   target_compile_definitions(test_learning PRIVATE ${test_definitions})
-  # Executables compile with other flags (-fPIE) than the shared library:
-  # a header precompiled for one is refused by the other.
+  # A precompiled header serves only targets with the same flags and
+  # definitions (-fPIC vs -fPIE, the test paths): each target has its own.
   target_precompile_headers(test_learning PRIVATE <torch/torch.h>)
 
   add_rostest_gtest(test_sim_node test/ros/sim_node.test
@@ -167,7 +167,7 @@ if(CATKIN_ENABLE_TESTING)
     test/ros/test_policy_node.cpp)
   target_include_directories(test_policy_node PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_policy_node hairl_learning ${catkin_LIBRARIES})
-  target_precompile_headers(test_policy_node REUSE_FROM test_learning)
+  target_precompile_headers(test_policy_node PRIVATE <torch/torch.h>)
   add_dependencies(test_policy_node sim_node policy_node
     ${PROJECT_NAME}_generate_messages_cpp)
 endif()
