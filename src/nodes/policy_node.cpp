@@ -13,7 +13,6 @@
 #include <std_srvs/SetBool.h>
 
 #include <memory>
-#include <utility>
 
 #include "hairl/rl/policy_runner.h"
 
@@ -43,13 +42,7 @@ class PolicyNode {
     pnh.param("locked_option", locked, -1);
     runner_->lock_option(locked);  // throws for an option out of range
 
-    // An action published before the simulator's subscription is connected
-    // would be lost, and a lockstep loop would wait forever: hold the
-    // observation until a subscriber connects (see on_observation).
-    action_pub_ = nh.advertise<hairl::Action>(
-        "action", 10, [this](const ros::SingleSubscriberPublisher&) {
-          if (pending_) on_observation(std::exchange(pending_, nullptr));
-        });
+    action_pub_ = nh.advertise<hairl::Action>("action", 10);
     option_pub_ = pnh.advertise<hairl::OptionSwitch>("option", 10, true);
     observation_sub_ =
         nh.subscribe("observation", 10, &PolicyNode::on_observation, this,
@@ -84,8 +77,12 @@ class PolicyNode {
 
   void on_observation(const hairl::Observation::ConstPtr& obs) {
     if (obs->terminated || obs->truncated) return;  // the next one starts
-    if (action_pub_.getNumSubscribers() == 0) {
-      pending_ = obs;
+    // The simulator repeats an observation whose answer it never got (a
+    // message lost while connections were being made): answer it again,
+    // with the same decision.
+    if (last_action_.header.stamp == obs->header.stamp &&
+        last_episode_ == obs->episode && !last_action_.action.empty()) {
+      action_pub_.publish(last_action_);
       return;
     }
     if (obs->step == 0) {
@@ -110,6 +107,8 @@ class PolicyNode {
         decision.option_probs.data(),
         decision.option_probs.data() + decision.option_probs.size());
     action_pub_.publish(action);
+    last_action_ = action;
+    last_episode_ = obs->episode;
 
     if (decision.option != last_option_) {
       hairl::OptionSwitch change;
@@ -151,6 +150,7 @@ class PolicyNode {
       }
       runner_ = std::move(next);
       last_option_ = -1;
+      last_action_ = hairl::Action();
       res.success = true;
       res.message = "now running " + describe(*runner_);
       ROS_INFO("policy_node: %s", res.message.c_str());
@@ -177,7 +177,8 @@ class PolicyNode {
   std::string expected_task_;
   std::unique_ptr<hairl::PolicyRunner> runner_;
   int last_option_ = -1;
-  hairl::Observation::ConstPtr pending_;  // unanswered: nobody listened yet
+  hairl::Action last_action_;  // the answer to the latest observation
+  uint64_t last_episode_ = 0;
   ros::Publisher action_pub_;
   ros::Publisher option_pub_;
   ros::Subscriber observation_sub_;

@@ -44,6 +44,7 @@ struct Settings {
   double publish_rate = 0.0;
   bool auto_reset = true;
   bool publish_tf = true;
+  double resend_timeout = 0.5;
   std::string world_frame;
   std::string frame_prefix;
 };
@@ -82,6 +83,12 @@ Settings read_settings(const ros::NodeHandle& pnh) {
                                 "; expected a non-negative integer");
   }
   pnh.param("auto_reset", s.auto_reset, true);
+  pnh.param("resend_timeout", s.resend_timeout, 0.5);
+  if (!(s.resend_timeout >= 0.0)) {
+    throw std::invalid_argument("~resend_timeout is " +
+                                std::to_string(s.resend_timeout) +
+                                "; expected >= 0 seconds (0 never resends)");
+  }
   pnh.param("publish_tf", s.publish_tf, true);
   pnh.param<std::string>("world_frame", s.world_frame, "world");
   pnh.param<std::string>("frame_prefix", s.frame_prefix, "");
@@ -132,6 +139,10 @@ class SimNode {
              publish_clock_ ? ", publishing /clock" : "");
     if (settings_.mode == Mode::kRealtime) {
       loop_ = std::thread(&SimNode::run_realtime, this);
+    } else if (settings_.resend_timeout > 0.0) {
+      resend_timer_ =
+          nh.createWallTimer(ros::WallDuration(settings_.resend_timeout / 2),
+                             &SimNode::resend_if_unanswered, this);
     }
   }
 
@@ -202,6 +213,8 @@ class SimNode {
     hairl::Observation msg = observation_message(stamp);
     observation_pub_.publish(msg);
     current_stamp_ = stamp;
+    last_observation_ = msg;
+    last_publish_ = ros::WallTime::now();
 
     const bool due = settings_.publish_rate <= 0.0 ||
                      (stamp - last_pose_stamp_).toSec() >=
@@ -245,6 +258,22 @@ class SimNode {
       t.transform.rotation.z = poses.xquat[4 * b + 3];
     }
     tf_broadcaster_.sendTransform(transforms);
+  }
+
+  // Lockstep: an observation published while a controller's connection was
+  // still being made can be lost, and the loop would wait forever. Repeat it
+  // (same stamp: the stale-action guard keeps one step per observation)
+  // when no step followed within resend_timeout.
+  void resend_if_unanswered(const ros::WallTimerEvent&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (paused_ || env_->episode_done() ||
+        observation_pub_.getNumSubscribers() == 0 ||
+        (ros::WallTime::now() - last_publish_).toSec() <
+            settings_.resend_timeout) {
+      return;
+    }
+    observation_pub_.publish(last_observation_);
+    last_publish_ = ros::WallTime::now();
   }
 
   void on_action(const hairl::Action::ConstPtr& msg) {
@@ -380,6 +409,9 @@ class SimNode {
   uint64_t ticks_ = 0;  // simulated time in steps, never reset
   ros::Time last_pose_stamp_;
   ros::Time current_stamp_;  // of the last observation published
+  hairl::Observation last_observation_;
+  ros::WallTime last_publish_;
+  ros::WallTimer resend_timer_;
   bool publish_clock_ = false;
   std::atomic<bool> paused_{false};
   std::atomic<bool> running_{true};

@@ -168,7 +168,10 @@ TEST_F(Lockstep, TopicsCarryObservationsJointStatesAndTf) {
   for (int k = 0; k < 5; ++k) {
     const auto before = observation.get();
     pub.publish(action_of({0.0, 0.0, 0.0}));
-    ASSERT_TRUE(wait_for([&] { return observation.get() != before; }));
+    // By stamp: the node repeats an unanswered observation (resend_timeout).
+    ASSERT_TRUE(wait_for([&] {
+      return observation.get()->header.stamp != before->header.stamp;
+    }));
     const auto after = observation.get();
     EXPECT_EQ(after->observation.size(), 11u);
     if (!after->terminated && !after->truncated && after->step > 0) {
@@ -184,7 +187,9 @@ TEST_F(Lockstep, TopicsCarryObservationsJointStatesAndTf) {
   hairl::Action fresh = action_of({0.0, 0.0, 0.0});
   fresh.header = current->header;
   pub.publish(fresh);
-  ASSERT_TRUE(wait_for([&] { return observation.get() != current; }));
+  ASSERT_TRUE(wait_for([&] {
+    return observation.get()->header.stamp != current->header.stamp;
+  }));
   ros::WallDuration(0.2)
       .sleep();  // time for the stale one to apply, were it to
   const auto next = observation.get();
@@ -202,6 +207,27 @@ TEST_F(Lockstep, TopicsCarryObservationsJointStatesAndTf) {
   const auto torso = tf_buffer.lookupTransform("world", "torso", ros::Time(0));
   EXPECT_NEAR(torso.transform.translation.z, 1.25, 0.1);
   EXPECT_TRUE(tf_buffer.canTransform("world", "foot", ros::Time(0)));
+}
+
+TEST_F(Lockstep, AnUnansweredObservationIsRepeated) {
+  std::mutex mutex;
+  std::vector<hairl::Observation> seen;
+  ros::Subscriber sub = nh.subscribe<hairl::Observation>(
+      "observation", 100, [&](const hairl::Observation::ConstPtr& o) {
+        std::lock_guard<std::mutex> lock(mutex);
+        seen.push_back(*o);
+      });
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  // resend_timeout is 0.5 s: 1.6 s without an action gives repeats.
+  ros::WallDuration(1.6).sleep();
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_GE(seen.size(), 3u);
+  for (const auto& o : seen) {
+    EXPECT_EQ(o.header.stamp, seen.front().header.stamp);
+    EXPECT_EQ(o.step, seen.front().step);
+    EXPECT_EQ(o.observation, seen.front().observation);
+  }
 }
 
 TEST_F(Lockstep, PauseRefusesSteps) {
