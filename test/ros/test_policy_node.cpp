@@ -16,20 +16,13 @@
 #include <mutex>
 
 #include "hairl/io/checkpoint.h"
+#include "ros_test_helpers.h"
 
 namespace {
 
-const std::string kPolicy = "/policy_node";
+using hairl::test::wait_for;
 
-bool wait_for(const std::function<bool()>& done, double seconds = 20.0) {
-  const ros::WallTime deadline =
-      ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::WallTime::now() < deadline) {
-    if (done()) return true;
-    ros::WallDuration(0.005).sleep();
-  }
-  return done();
-}
+const std::string kPolicy = "/policy_node";
 
 class Deploy : public ::testing::Test {
  protected:
@@ -174,8 +167,5 @@ TEST_F(Deploy, HotSwapLocksOptionsAndRefusesBadRequestsWhileActing) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_policy_node");
-  ros::NodeHandle keep_alive;
-  return RUN_ALL_TESTS();
+  return hairl::test::run_all_tests(argc, argv, "test_policy_node");
 }

@@ -22,20 +22,13 @@
 #include <tuple>
 #include <utility>
 
+#include "ros_test_helpers.h"
+
 namespace {
 
-const std::string kSim = "/sim_node";
+using hairl::test::wait_for;
 
-// Waits in wall time (simulated time may stand still) until `done` holds.
-bool wait_for(const std::function<bool()>& done, double seconds = 10.0) {
-  const ros::WallTime deadline =
-      ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::WallTime::now() < deadline) {
-    if (done()) return true;
-    ros::WallDuration(0.005).sleep();
-  }
-  return done();
-}
+const std::string kSim = "/sim_node";
 
 hairl::Action action_of(std::vector<double> values) {
   hairl::Action a;
@@ -338,8 +331,5 @@ TEST_F(Realtime, StepsOnItsOwnAndPublishesAMonotonicClock) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_sim_node");
-  ros::NodeHandle keep_alive;
-  return RUN_ALL_TESTS();
+  return hairl::test::run_all_tests(argc, argv, "test_sim_node");
 }
