@@ -21,7 +21,8 @@ find_package(mujoco REQUIRED)
 find_package(Torch REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-add_message_files(FILES Action.msg Observation.msg OptionSwitch.msg)
+add_message_files(FILES Action.msg DemoInfo.msg Observation.msg
+  OptionSwitch.msg)
 add_service_files(FILES GetInfo.srv LoadCheckpoint.srv Reset.srv SetOption.srv
   Step.srv)
 generate_messages(DEPENDENCIES std_msgs)
@@ -31,16 +32,17 @@ get_target_property(mujoco_INCLUDE_DIRS mujoco::mujoco INTERFACE_INCLUDE_DIRECTO
 get_target_property(mujoco_LIBRARIES mujoco::mujoco IMPORTED_LOCATION_NONE)
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES hairl_sim hairl_learning
+  LIBRARIES hairl_core hairl_learning hairl_ros
   CATKIN_DEPENDS roscpp std_msgs std_srvs sensor_msgs geometry_msgs
                  rosgraph_msgs tf2_ros message_runtime
   DEPENDS mujoco EIGEN3)
 
 # The ROS-free core, in two libraries so that the simulator does not load
 # LibTorch: tasks and simulation, then learning (networks, RL, checkpoints).
-add_library(hairl_sim
+add_library(hairl_core
   src/core/config.cpp
   src/core/random.cpp
+  src/il/demonstrations.cpp
   src/sim/env.cpp
   src/sim/env_batch.cpp
   src/sim/model.cpp
@@ -49,9 +51,9 @@ add_library(hairl_sim
   src/sim/tasks/planar_walker.cpp
   src/sim/tasks/tasks.cpp
   src/sim/tasks/walker2d.cpp)
-target_include_directories(hairl_sim PUBLIC
+target_include_directories(hairl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(hairl_sim PUBLIC mujoco::mujoco Eigen3::Eigen
+target_link_libraries(hairl_core PUBLIC mujoco::mujoco Eigen3::Eigen
   PRIVATE yaml-cpp)
 
 add_library(hairl_learning
@@ -69,14 +71,27 @@ add_library(hairl_learning
   src/rl/policy_runner.cpp
   src/rl/ppo.cpp
   src/rl/reward_scaler.cpp)
-target_link_libraries(hairl_learning PUBLIC hairl_sim ${TORCH_LIBRARIES})
+target_link_libraries(hairl_learning PUBLIC hairl_core ${TORCH_LIBRARIES})
 # <torch/torch.h> costs ~18 s per file: compile it once.
 target_precompile_headers(hairl_learning PRIVATE <torch/torch.h>)
+
+# The ROS adapter: demonstration bags (rosbag, no master needed).
+add_library(hairl_ros src/ros/demo_bag.cpp)
+target_include_directories(hairl_ros PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(hairl_ros PUBLIC hairl_core ${catkin_LIBRARIES})
+add_dependencies(hairl_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(hairl_import src/tools/hairl_import.cpp)
+target_link_libraries(hairl_import hairl_ros hairl_learning)
+target_compile_definitions(hairl_import PRIVATE
+  HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+add_executable(hairl_demos src/tools/hairl_demos.cpp)
+target_link_libraries(hairl_demos hairl_ros)
 
 # Nodes: translation between ROS and the core, nothing more.
 add_executable(sim_node src/nodes/sim_node.cpp)
 target_include_directories(sim_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(sim_node hairl_sim ${catkin_LIBRARIES})
+target_link_libraries(sim_node hairl_core ${catkin_LIBRARIES})
 add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(policy_node src/nodes/policy_node.cpp)
@@ -86,7 +101,7 @@ add_dependencies(policy_node ${PROJECT_NAME}_generate_messages_cpp)
 
 # Benchmarks (make bench).
 add_executable(hairl_bench src/tools/hairl_bench.cpp)
-target_link_libraries(hairl_bench hairl_sim)
+target_link_libraries(hairl_bench hairl_core)
 add_executable(hairl_bench_policy src/tools/hairl_bench_policy.cpp)
 target_link_libraries(hairl_bench_policy hairl_learning)
 add_executable(hairl_bench_ros src/tools/hairl_bench_ros.cpp)
@@ -111,7 +126,8 @@ target_include_directories(sim_demo PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim_demo ${catkin_LIBRARIES})
 add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 
-install(TARGETS hairl_sim hairl_learning sim_node policy_node hairl_bench
+install(TARGETS hairl_core hairl_learning hairl_ros hairl_import hairl_demos
+  sim_node policy_node hairl_bench
   hairl_bench_policy hairl_bench_ros sim_demo train_expert watch_episodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -141,7 +157,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_tasks.cpp
     test/unit/test_env.cpp
     test/unit/main.cpp)
-  target_link_libraries(test_sim hairl_sim)
+  target_link_libraries(test_sim hairl_core)
   target_compile_definitions(test_sim PRIVATE ${test_definitions})
 
   catkin_add_gtest(test_learning

@@ -1,0 +1,247 @@
+#include "hairl/ros/demo_bag.h"
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <unordered_map>
+
+namespace hairl {
+
+DemoBagWriter::DemoBagWriter(const std::string& path)
+    : path_(path), bag_(std::make_unique<rosbag::Bag>()) {
+  try {
+    bag_->open(path_ + ".active", rosbag::bagmode::Write);
+  } catch (const rosbag::BagException& e) {
+    throw DemoBagError("cannot write bag '" + path_ + ".active': " + e.what());
+  }
+}
+
+DemoBagWriter::~DemoBagWriter() {
+  if (bag_->isOpen()) bag_->close();  // stays .active: it is not complete
+}
+
+void DemoBagWriter::write(const ros::Time& time, const DemoInfo& info) {
+  bag_->write(DemoTopics::kInfo, time, info);
+}
+void DemoBagWriter::write(const ros::Time& time, const Observation& obs) {
+  bag_->write(DemoTopics::kObservation, time, obs);
+}
+void DemoBagWriter::write(const ros::Time& time, const Action& action) {
+  bag_->write(DemoTopics::kAction, time, action);
+}
+
+void DemoBagWriter::close() {
+  if (!bag_->isOpen()) return;
+  bag_->close();
+  if (std::rename((path_ + ".active").c_str(), path_.c_str()) != 0) {
+    throw DemoBagError("cannot move '" + path_ + ".active' to '" + path_ + "'");
+  }
+}
+
+namespace {
+
+struct TimedAction {
+  ros::Time time;  // when the bag received it
+  Action msg;
+};
+
+struct Step {
+  ros::Time time;
+  Observation msg;
+};
+
+// Messages of one bag, grouped by episode id.
+struct BagContents {
+  std::vector<DemoInfo> infos;
+  std::map<uint64_t, std::map<uint32_t, Step>> episodes;
+  std::vector<TimedAction> actions;  // in bag time order
+  int repeats = 0;
+};
+
+BagContents read_bag(const std::string& path) {
+  rosbag::Bag bag;
+  try {
+    bag.open(path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    const std::string what = e.what();
+    if (what.find("unindexed") != std::string::npos ||
+        what.find("index") != std::string::npos) {
+      throw DemoBagError("bag '" + path + "' is not indexed (" + what +
+                         "): it was not closed, or is truncated; try "
+                         "`rosbag reindex " +
+                         path + "`");
+    }
+    throw DemoBagError("cannot read bag '" + path + "': " + what);
+  }
+  BagContents contents;
+  try {
+    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{
+                               DemoTopics::kInfo, DemoTopics::kObservation,
+                               DemoTopics::kAction}));
+    for (const rosbag::MessageInstance& m : view) {
+      if (auto info = m.instantiate<DemoInfo>()) {
+        contents.infos.push_back(*info);
+      } else if (auto obs = m.instantiate<Observation>()) {
+        auto& steps = contents.episodes[obs->episode];
+        if (!steps.emplace(obs->step, Step{m.getTime(), *obs}).second) {
+          ++contents.repeats;  // the simulator repeated it (resend)
+        }
+      } else if (auto action = m.instantiate<Action>()) {
+        contents.actions.push_back({m.getTime(), *action});
+      } else {
+        throw DemoBagError("bag '" + path + "': topic '" + m.getTopic() +
+                           "' has type " + m.getDataType() +
+                           "; expected hairl messages");
+      }
+    }
+  } catch (const rosbag::BagException& e) {
+    throw DemoBagError("bag '" + path + "' is damaged or truncated (" +
+                       e.what() + "); try `rosbag reindex " + path + "`");
+  }
+  if (contents.infos.empty()) {
+    throw DemoBagError("bag '" + path + "' has no '" +
+                       std::string(DemoTopics::kInfo) +
+                       "' message: not a hairl demonstration bag (record it "
+                       "with record.launch or hairl_import)");
+  }
+  if (contents.episodes.empty()) {
+    throw DemoBagError("bag '" + path + "' has no '" +
+                       std::string(DemoTopics::kObservation) + "' messages");
+  }
+  if (contents.actions.empty()) {
+    throw DemoBagError("bag '" + path + "' has no '" +
+                       std::string(DemoTopics::kAction) + "' messages");
+  }
+  return contents;
+}
+
+void check_finite(const std::vector<double>& values, const std::string& what) {
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) {
+      throw DemoBagError(what + " has a non-finite value at index " +
+                         std::to_string(i));
+    }
+  }
+}
+
+}  // namespace
+
+Demonstrations load_demo_bags(const std::vector<std::string>& paths,
+                              const std::string& expected_task,
+                              DemoLoadReport* report) {
+  if (paths.empty()) throw DemoBagError("no demonstration bags given");
+  DemoLoadReport local;
+  DemoLoadReport& r = report ? *report : local;
+  r = DemoLoadReport();
+  Demonstrations all;
+  for (const std::string& path : paths) {
+    BagContents bag = read_bag(path);
+    const DemoInfo& info = bag.infos.front();
+    if (!expected_task.empty() && info.task != expected_task) {
+      throw DemoBagError("bag '" + path + "' holds " + info.task +
+                         " demonstrations; expected " + expected_task);
+    }
+    Demonstrations demos;
+    demos.task = info.task;
+    demos.observation_size = static_cast<int>(info.observation_dim);
+    demos.action_size = static_cast<int>(info.action_dim);
+    r.repeats_dropped += bag.repeats;
+
+    // Stamped actions answer the observation with that stamp.
+    std::unordered_map<uint64_t, const Action*> by_stamp;
+    by_stamp.reserve(bag.actions.size());
+    for (const auto& a : bag.actions) {
+      if (!a.msg.header.stamp.isZero()) {
+        by_stamp[a.msg.header.stamp.toNSec()] = &a.msg;
+      }
+    }
+    // An unstamped controller's action for a step is the one it held when
+    // the next observation was recorded.
+    auto held_at = [&](const ros::Time& time) -> const Action* {
+      const auto it = std::upper_bound(
+          bag.actions.begin(), bag.actions.end(), time,
+          [](const ros::Time& t, const TimedAction& a) { return t < a.time; });
+      return it == bag.actions.begin() ? nullptr : &std::prev(it)->msg;
+    };
+    for (const auto& [id, steps] : bag.episodes) {
+      const std::string where =
+          "bag '" + path + "', episode " + std::to_string(id);
+      const Step& last = steps.rbegin()->second;
+      if (!last.msg.terminated && !last.msg.truncated) {
+        ++r.incomplete_dropped;
+        continue;
+      }
+      const uint32_t length = last.msg.step;
+      if (steps.begin()->first != 0 || steps.size() != length + 1) {
+        ++r.gaps_dropped;
+        continue;
+      }
+      DemoEpisode episode;
+      episode.source = path + "#" + std::to_string(id);
+      episode.terminated = last.msg.terminated;
+      episode.observations.resize(length, demos.observation_size);
+      episode.actions.resize(length, demos.action_size);
+      episode.rewards.resize(length);
+      bool labelled = true;
+      std::vector<int> options;
+      for (uint32_t t = 0; t < length; ++t) {
+        const Step& step = steps.at(t);
+        const Step& next = steps.at(t + 1);
+        const std::string at = where + ", step " + std::to_string(t);
+        if (step.msg.observation.size() !=
+            static_cast<size_t>(demos.observation_size)) {
+          throw DemoBagError(at + ": observation has " +
+                             std::to_string(step.msg.observation.size()) +
+                             " values; " + demos.task + " has " +
+                             std::to_string(demos.observation_size));
+        }
+        check_finite(step.msg.observation, at + ": the observation");
+        const auto found = step.msg.header.stamp.isZero()
+                               ? by_stamp.end()
+                               : by_stamp.find(step.msg.header.stamp.toNSec());
+        const Action* action =
+            found != by_stamp.end() ? found->second : held_at(next.time);
+        if (action == nullptr) {
+          throw DemoBagError(at + ": no action was recorded for this step");
+        }
+        if (action->action.size() != static_cast<size_t>(demos.action_size)) {
+          throw DemoBagError(at + ": action has " +
+                             std::to_string(action->action.size()) +
+                             " values; " + demos.task + " has " +
+                             std::to_string(demos.action_size));
+        }
+        check_finite(action->action, at + ": the action");
+        episode.observations.row(t) = Eigen::Map<const Eigen::RowVectorXd>(
+            step.msg.observation.data(), demos.observation_size);
+        episode.actions.row(t) = Eigen::Map<const Eigen::RowVectorXd>(
+            action->action.data(), demos.action_size);
+        episode.rewards[t] = next.msg.reward;
+        labelled &= action->option >= 0;
+        options.push_back(action->option);
+      }
+      if (labelled) episode.options = std::move(options);
+      demos.episodes.push_back(std::move(episode));
+    }
+    all.append(std::move(demos));
+  }
+  r.episodes = static_cast<int>(all.episodes.size());
+  if (r.incomplete_dropped > 0) {
+    r.warnings.push_back(std::to_string(r.incomplete_dropped) +
+                         " incomplete episode(s) dropped (no terminal "
+                         "observation: the recording stopped mid-episode)");
+  }
+  if (r.gaps_dropped > 0) {
+    r.warnings.push_back(std::to_string(r.gaps_dropped) +
+                         " episode(s) with gaps in their step indices dropped");
+  }
+  if (all.episodes.empty()) {
+    throw DemoBagError("no complete episode in the given bag(s)");
+  }
+  return all;
+}
+
+}  // namespace hairl

@@ -1,0 +1,199 @@
+// hairl_import: converts the demonstration files of the public H-AIRL and
+// Option-GAIL implementations (torch.save pickles of a list of (s, a, r) or
+// (s, c, a, r) tuples) into a hairl demonstration bag.
+//
+//   hairl_import INPUT.torch OUTPUT.bag [--task NAME] [--models DIR]
+#include <torch/torch.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "hairl/ros/demo_bag.h"
+#include "hairl/sim/model.h"
+#include "hairl/sim/task.h"
+
+namespace {
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: hairl_import INPUT.torch OUTPUT.bag [--task NAME] "
+               "[--models DIR]\n");
+  return 2;
+}
+
+std::vector<double> row(const torch::Tensor& t, int64_t i) {
+  const torch::Tensor r = t[i].reshape({-1}).to(torch::kDouble).contiguous();
+  return {r.data_ptr<double>(), r.data_ptr<double>() + r.numel()};
+}
+
+// The task whose observation and action sizes these are.
+std::string guess_task(int64_t obs, int64_t act, const std::string& models) {
+  for (const auto& name : hairl::task_names()) {
+    auto task = hairl::make_task(name);
+    auto model = hairl::load_model(models + "/" + task->model_file());
+    if (task->observation_size(*model) == obs && model->nu == act) return name;
+  }
+  throw std::invalid_argument("no task has " + std::to_string(obs) +
+                              " observations and " + std::to_string(act) +
+                              " actions; pass --task");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) return usage();
+  const std::string input = argv[1], output = argv[2];
+  std::string task_name, models = HAIRL_MODEL_DIR;
+  for (int i = 3; i < argc; i += 2) {
+    if (i + 1 >= argc) return usage();
+    const std::string flag = argv[i];
+    if (flag == "--task") {
+      task_name = argv[i + 1];
+    } else if (flag == "--models") {
+      models = argv[i + 1];
+    } else {
+      return usage();
+    }
+  }
+  try {
+    std::ifstream in(input, std::ios::binary);
+    if (!in) throw std::invalid_argument("cannot read '" + input + "'");
+    const std::vector<char> bytes{std::istreambuf_iterator<char>(in), {}};
+    c10::IValue value;
+    try {
+      value = torch::pickle_load(bytes);
+    } catch (const c10::Error& e) {
+      throw std::invalid_argument("'" + input +
+                                  "' is not a torch.save pickle LibTorch can "
+                                  "read: " +
+                                  std::string(e.what()).substr(0, 200));
+    }
+    if (!value.isList()) {
+      throw std::invalid_argument("'" + input +
+                                  "' holds no list of trajectories");
+    }
+    const auto trajectories = value.toListRef();
+    if (trajectories.empty()) {
+      throw std::invalid_argument("'" + input + "' holds no trajectory");
+    }
+
+    std::unique_ptr<hairl::Task> task;
+    hairl::ModelPtr model;
+    hairl::DemoBagWriter writer(output);
+    ros::Time clock(1.0);  // bag times: one tick per step
+    std::vector<double> returns;
+    size_t steps = 0;
+    for (size_t e = 0; e < trajectories.size(); ++e) {
+      const std::string where = input + ", trajectory " + std::to_string(e);
+      if (!trajectories[e].isTuple()) {
+        throw std::invalid_argument(where + " is not a tuple");
+      }
+      const auto& parts = trajectories[e].toTupleRef().elements();
+      if (parts.size() != 3 && parts.size() != 4) {
+        throw std::invalid_argument(
+            where + " has " + std::to_string(parts.size()) +
+            " parts; expected (s, a, r) or (s, c, a, r)");
+      }
+      for (const auto& p : parts) {
+        if (!p.isTensor())
+          throw std::invalid_argument(where + ": a part is not a tensor");
+      }
+      const torch::Tensor s = parts[0].toTensor();
+      const torch::Tensor c =
+          parts.size() == 4 ? parts[1].toTensor() : torch::Tensor();
+      const torch::Tensor a = parts[parts.size() - 2].toTensor();
+      const torch::Tensor r = parts.back().toTensor().reshape({-1});
+      const int64_t length = s.size(0);
+      if (s.dim() != 2 || a.dim() != 2 || a.size(0) != length ||
+          r.size(0) != length) {
+        throw std::invalid_argument(where +
+                                    ": s, a and r must have one row per step");
+      }
+      if (!task) {
+        if (task_name.empty())
+          task_name = guess_task(s.size(1), a.size(1), models);
+        task = hairl::make_task(task_name);
+        model = hairl::load_model(models + "/" + task->model_file());
+        if (task->observation_size(*model) != s.size(1) ||
+            model->nu != a.size(1)) {
+          throw std::invalid_argument(
+              where + " has " + std::to_string(s.size(1)) +
+              " observations and " + std::to_string(a.size(1)) + " actions; " +
+              task_name + " has " +
+              std::to_string(task->observation_size(*model)) + " and " +
+              std::to_string(model->nu));
+        }
+        hairl::DemoInfo info;
+        info.task = task_name;
+        info.observation_dim = s.size(1);
+        info.action_dim = a.size(1);
+        info.dt = model->opt.timestep * task->frame_skip();
+        info.source = "hairl_import " + input;
+        writer.write(clock, info);
+      }
+      if (s.size(1) != task->observation_size(*model) ||
+          a.size(1) != model->nu) {
+        throw std::invalid_argument(where +
+                                    " has other sizes than trajectory 0");
+      }
+      // Option labels: one per step, or one more (a leading initial option).
+      const int64_t label_offset =
+          c.defined() ? (c.reshape({-1}).size(0) == length + 1 ? 1 : 0) : 0;
+      const torch::Tensor labels =
+          c.defined() ? c.reshape({-1}).to(torch::kLong) : torch::Tensor();
+      const double dt = model->opt.timestep * task->frame_skip();
+      double total = 0.0;
+      for (int64_t t = 0; t <= length; ++t) {
+        hairl::Observation obs;
+        obs.header.stamp = clock;
+        obs.episode = e + 1;
+        obs.step = static_cast<uint32_t>(t);
+        obs.episode_time = t * dt;
+        obs.reward = t == 0 ? 0.0 : r[t - 1].item<double>();
+        if (t < length) {
+          obs.observation = row(s, t);
+        } else {
+          // The files keep no final state: the terminal observation is empty.
+          obs.terminated = length < task->horizon();
+          obs.truncated = !obs.terminated;
+        }
+        for (double v : obs.observation) {
+          if (!std::isfinite(v))
+            throw std::invalid_argument(where + ": non-finite observation");
+        }
+        writer.write(clock, obs);
+        if (t < length) {
+          hairl::Action action;
+          action.header.stamp = clock;
+          action.action = row(a, t);
+          action.option =
+              labels.defined() ? labels[t + label_offset].item<int>() : -1;
+          writer.write(clock, action);
+          total += r[t].item<double>();
+        }
+        clock += ros::Duration(dt);
+      }
+      returns.push_back(total);
+      steps += length;
+    }
+    writer.close();
+    double mean = 0, var = 0;
+    for (double x : returns) mean += x / returns.size();
+    for (double x : returns) var += (x - mean) * (x - mean) / returns.size();
+    std::printf(
+        "hairl_import: %zu trajectories, %zu steps of %s, return %.2f +- %.2f "
+        "(min %.2f, max %.2f) -> %s\n",
+        returns.size(), steps, task_name.c_str(), mean, std::sqrt(var),
+        *std::min_element(returns.begin(), returns.end()),
+        *std::max_element(returns.begin(), returns.end()), output.c_str());
+  } catch (const std::exception& e) {
+    std::remove((output + ".active").c_str());  // nothing half-written stays
+    std::fprintf(stderr, "hairl_import: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
