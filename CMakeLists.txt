@@ -77,15 +77,20 @@ target_precompile_headers(hairl_learning PRIVATE <torch/torch.h>)
 
 # The ROS adapter: demonstration bags (rosbag, no master needed).
 add_library(hairl_ros src/ros/demo_bag.cpp)
-target_include_directories(hairl_ros PUBLIC ${catkin_INCLUDE_DIRS})
+target_include_directories(hairl_ros PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_ros PUBLIC hairl_core ${catkin_LIBRARIES})
 add_dependencies(hairl_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(hairl_import src/tools/hairl_import.cpp)
+target_include_directories(hairl_import PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_import hairl_ros hairl_learning)
 target_compile_definitions(hairl_import PRIVATE
   HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+add_executable(hairl_bench_demos src/tools/hairl_bench_demos.cpp)
+target_include_directories(hairl_bench_demos PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(hairl_bench_demos hairl_ros)
 add_executable(hairl_demos src/tools/hairl_demos.cpp)
+target_include_directories(hairl_demos PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_demos hairl_ros)
 
 # Nodes: translation between ROS and the core, nothing more.
@@ -127,6 +132,7 @@ target_link_libraries(sim_demo ${catkin_LIBRARIES})
 add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 
 install(TARGETS hairl_core hairl_learning hairl_ros hairl_import hairl_demos
+  hairl_bench_demos
   sim_node policy_node hairl_bench
   hairl_bench_policy hairl_bench_ros sim_demo train_expert watch_episodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -171,6 +177,13 @@ if(CATKIN_ENABLE_TESTING)
   # A precompiled header serves only targets with the same flags and
   # definitions (-fPIC vs -fPIE, the test paths): each target has its own.
   target_precompile_headers(test_learning PRIVATE <torch/torch.h>)
+
+  catkin_add_gtest(test_demos test/unit/test_demo_bag.cpp test/unit/main.cpp)
+  target_include_directories(test_demos PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_demos hairl_ros)
+  target_compile_definitions(test_demos PRIVATE ${test_definitions}
+    HAIRL_IMPORT_TOOL="$<TARGET_FILE:hairl_import>")
+  add_dependencies(test_demos hairl_import)
 
   add_rostest_gtest(test_sim_node test/ros/sim_node.test
     test/ros/test_sim_node.cpp)

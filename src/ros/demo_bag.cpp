@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <unordered_map>
 
@@ -63,19 +64,27 @@ struct BagContents {
 };
 
 BagContents read_bag(const std::string& path) {
+  const std::string active = ".active";
+  if (path.size() > active.size() &&
+      path.compare(path.size() - active.size(), active.size(), active) == 0) {
+    throw DemoBagError("bag '" + path +
+                       "' is an unfinished recording (.active); if its "
+                       "recorder died, try `rosbag reindex " +
+                       path + "`");
+  }
   rosbag::Bag bag;
   try {
     bag.open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {
-    const std::string what = e.what();
-    if (what.find("unindexed") != std::string::npos ||
-        what.find("index") != std::string::npos) {
-      throw DemoBagError("bag '" + path + "' is not indexed (" + what +
-                         "): it was not closed, or is truncated; try "
-                         "`rosbag reindex " +
-                         path + "`");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw DemoBagError("cannot read bag '" + path + "': no such file");
+    char magic[8] = {};
+    in.read(magic, sizeof(magic));
+    if (std::string(magic, sizeof(magic)) != "#ROSBAG ") {
+      throw DemoBagError("'" + path + "' is not a rosbag file");
     }
-    throw DemoBagError("cannot read bag '" + path + "': " + what);
+    throw DemoBagError("bag '" + path + "' is truncated or not indexed (" +
+                       e.what() + "); try `rosbag reindex " + path + "`");
   }
   BagContents contents;
   try {
@@ -226,7 +235,11 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
       if (labelled) episode.options = std::move(options);
       demos.episodes.push_back(std::move(episode));
     }
-    all.append(std::move(demos));
+    try {
+      all.append(std::move(demos));
+    } catch (const std::invalid_argument& e) {
+      throw DemoBagError("bag '" + path + "': " + e.what());
+    }
   }
   r.episodes = static_cast<int>(all.episodes.size());
   if (r.incomplete_dropped > 0) {

@@ -1,0 +1,76 @@
+// Demonstration loading benchmark: writes a bag of STEPS Hopper steps in
+// 1000-step lockstep episodes, then times load_demo_bags on it.
+//
+//   hairl_bench_demos [--steps 1000000] [--bag PATH]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "hairl/ros/demo_bag.h"
+
+int main(int argc, char** argv) {
+  long steps = 1000000;
+  std::string bag =
+      (std::filesystem::temp_directory_path() /
+       ("hairl_bench_demos_" + std::to_string(::getpid()) + ".bag"))
+          .string();
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--steps")
+      steps = std::atol(argv[i + 1]);
+    else if (flag == "--bag")
+      bag = argv[i + 1];
+  }
+  const int length = 1000;
+  const auto write_start = std::chrono::steady_clock::now();
+  {
+    hairl::DemoBagWriter writer(bag);
+    hairl::DemoInfo info;
+    info.task = "hopper";
+    info.observation_dim = 11;
+    info.action_dim = 3;
+    info.dt = 0.008;
+    ros::Time clock(1.0);
+    writer.write(clock, info);
+    for (long e = 0; e * length < steps; ++e) {
+      for (int t = 0; t <= length; ++t) {
+        hairl::Observation o;
+        o.header.stamp = clock;
+        o.episode = e + 1;
+        o.step = t;
+        o.reward = t ? 1.0 : 0.0;
+        o.observation.assign(11, 0.001 * t);
+        o.truncated = t == length;
+        writer.write(clock, o);
+        if (t < length) {
+          hairl::Action a;
+          a.header.stamp = clock;
+          a.action.assign(3, 0.1);
+          a.option = -1;
+          writer.write(clock, a);
+        }
+        clock += ros::Duration(0.008);
+      }
+    }
+    writer.close();
+  }
+  const double write_s = std::chrono::duration<double>(
+                             std::chrono::steady_clock::now() - write_start)
+                             .count();
+  const auto start = std::chrono::steady_clock::now();
+  const hairl::Demonstrations demos = hairl::load_demo_bags({bag}, "hopper");
+  const double load_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  std::printf(
+      "demonstration bag of %zu Hopper steps (%zu episodes, %.0f MB; written "
+      "in %.1f s)\n",
+      demos.steps(), demos.episodes.size(),
+      std::filesystem::file_size(bag) / 1e6, write_s);
+  std::printf("%-44s %10.2f s   target < 5 s: %s\n", "load_demo_bags", load_s,
+              load_s < 5.0 ? "met" : "NOT met");
+  std::filesystem::remove(bag);
+  return 0;
+}

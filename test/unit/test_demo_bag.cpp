@@ -1,0 +1,304 @@
+// Demonstration bags: writing, reading back whatever the message order, and
+// a clear error or warning for every kind of bad bag. No ROS master needed.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <iterator>
+
+#include "hairl/ros/demo_bag.h"
+#include "test_helpers.h"
+
+namespace hairl {
+namespace {
+
+constexpr int kObs = 11, kAct = 3;
+
+// One message to write, at a bag time.
+struct Entry {
+  double time;
+  std::function<void(DemoBagWriter&, const ros::Time&)> write;
+};
+
+class DemoBagTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = ::testing::TempDir() + "hairl_bags_" + std::to_string(::getpid());
+    ::mkdir(dir_.c_str(), 0755);
+  }
+  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+
+  static DemoInfo info(const std::string& task = "hopper") {
+    DemoInfo i;
+    i.task = task;
+    i.observation_dim = kObs;
+    i.action_dim = kAct;
+    i.dt = 0.008;
+    return i;
+  }
+  // Messages of one lockstep episode of `length` steps; values encode
+  // (episode, step) so the test can check where each row came from.
+  static std::vector<Entry> episode(uint64_t id, int length, double start,
+                                    int option = -1, bool end = true) {
+    std::vector<Entry> out;
+    for (int t = 0; t <= length; ++t) {
+      Observation o;
+      o.header.stamp = ros::Time(start + t * 0.01);
+      o.episode = id;
+      o.step = t;
+      o.reward = t == 0 ? 0.0 : 1.0;
+      o.observation.assign(kObs, id * 1000.0 + t);
+      o.terminated = end && t == length;
+      const double time = start + t * 0.01;
+      out.push_back({time, [o](DemoBagWriter& w, const ros::Time& at) {
+                       w.write(at, o);
+                     }});
+      if (t < length) {
+        Action a;
+        a.header.stamp = o.header.stamp;
+        a.action.assign(kAct, -(id * 1000.0 + t));
+        a.option = option;
+        out.push_back(
+            {time + 0.001,
+             [a](DemoBagWriter& w, const ros::Time& at) { w.write(at, a); }});
+      }
+    }
+    return out;
+  }
+  void write_bag(const std::string& name, std::vector<Entry> entries,
+                 bool with_info = true, bool close = true) {
+    DemoBagWriter writer(path(name));
+    if (with_info) writer.write(ros::Time(0.5), info());
+    for (const auto& e : entries) e.write(writer, ros::Time(e.time));
+    if (close) writer.close();
+  }
+  std::string load_error(const std::vector<std::string>& bags,
+                         const std::string& task = "") {
+    try {
+      load_demo_bags(bags, task);
+    } catch (const DemoBagError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  }
+  std::string dir_;
+};
+
+std::vector<Entry> join(std::vector<std::vector<Entry>> parts) {
+  std::vector<Entry> all;
+  for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
+  return all;
+}
+
+TEST_F(DemoBagTest, EpisodesAreRebuiltWhateverTheOrder) {
+  // Two episodes interleaved in time, and steps written in reverse order.
+  auto a = episode(1, 5, 1.0), b = episode(2, 7, 1.005);
+  std::reverse(a.begin(), a.end());
+  write_bag("interleaved.bag", join({a, b}));
+  DemoLoadReport report;
+  const Demonstrations d =
+      load_demo_bags({path("interleaved.bag")}, "hopper", &report);
+  ASSERT_EQ(d.episodes.size(), 2u);
+  EXPECT_EQ(d.task, "hopper");
+  EXPECT_EQ(d.steps(), 12u);
+  const DemoEpisode& e1 = d.episodes[0];
+  ASSERT_EQ(e1.length(), 5);
+  for (int t = 0; t < 5; ++t) {
+    EXPECT_EQ(e1.observations(t, 0), 1000.0 + t);
+    EXPECT_EQ(e1.actions(t, 2), -(1000.0 + t));  // the action stamped for it
+    EXPECT_EQ(e1.rewards[t], 1.0);
+  }
+  EXPECT_TRUE(e1.terminated);
+  EXPECT_FALSE(d.annotated());
+  EXPECT_TRUE(report.warnings.empty());
+}
+
+TEST_F(DemoBagTest, SeveralBagsCombineAndOptionLabelsAreKept) {
+  write_bag("one.bag", episode(1, 4, 1.0, 2));
+  write_bag("two.bag", join({episode(1, 3, 1.0, 0), episode(2, 6, 2.0, 1)}));
+  const Demonstrations d = load_demo_bags({path("one.bag"), path("two.bag")});
+  ASSERT_EQ(d.episodes.size(), 3u);
+  EXPECT_EQ(d.steps(), 13u);
+  EXPECT_TRUE(d.annotated());
+  EXPECT_DOUBLE_EQ(d.label_coverage(), 1.0);
+  EXPECT_EQ(d.episodes[0].options, (std::vector<int>{2, 2, 2, 2}));
+  EXPECT_EQ(d.episodes[2].options.front(), 1);
+}
+
+TEST_F(DemoBagTest, IncompleteGappedAndRepeatedEpisodesAreReported) {
+  auto gapped = episode(3, 6, 3.0);
+  gapped.erase(gapped.begin() + 4);  // drops the observation of step 2
+  auto repeated = episode(4, 3, 4.0);
+  repeated.push_back(repeated.front());  // the simulator's resend
+  write_bag("mixed.bag",
+            join({episode(1, 5, 1.0), episode(2, 4, 2.0, -1, false), gapped,
+                  repeated}));
+  DemoLoadReport report;
+  const Demonstrations d = load_demo_bags({path("mixed.bag")}, "", &report);
+  EXPECT_EQ(d.episodes.size(), 2u);
+  EXPECT_EQ(report.incomplete_dropped, 1);
+  EXPECT_EQ(report.gaps_dropped, 1);
+  EXPECT_EQ(report.repeats_dropped, 1);
+  EXPECT_EQ(report.warnings.size(), 2u);
+}
+
+TEST_F(DemoBagTest, UnstampedActionsAreTheOnesHeldAtTheNextObservation) {
+  // Unstamped actions, as rostopic pub or a joystick node would send them.
+  std::vector<Entry> unstamped;
+  for (int t = 0; t <= 3; ++t) {
+    Observation o;
+    o.header.stamp = ros::Time(1.0 + t * 0.01);
+    o.episode = 1;
+    o.step = t;
+    o.observation.assign(kObs, t);
+    o.truncated = t == 3;
+    unstamped.push_back(
+        {1.0 + t * 0.01,
+         [o](DemoBagWriter& w, const ros::Time& at) { w.write(at, o); }});
+  }
+  Action held;
+  held.action.assign(kAct, 0.5);
+  held.option = -1;
+  unstamped.push_back({0.9, [held](DemoBagWriter& w, const ros::Time& at) {
+                         w.write(at, held);
+                       }});
+  Action later = held;
+  later.action.assign(kAct, -0.5);
+  unstamped.push_back({1.015, [later](DemoBagWriter& w, const ros::Time& at) {
+                         w.write(at, later);
+                       }});
+  write_bag("teleop.bag", unstamped);
+  const Demonstrations d = load_demo_bags({path("teleop.bag")});
+  ASSERT_EQ(d.episodes.size(), 1u);
+  EXPECT_EQ(d.episodes[0].actions(0, 0), 0.5);  // held since before the episode
+  EXPECT_EQ(d.episodes[0].actions(1, 0),
+            -0.5);  // arrived between steps 1 and 2
+  EXPECT_EQ(d.episodes[0].actions(2, 0), -0.5);
+  EXPECT_FALSE(d.episodes[0].terminated);
+}
+
+TEST_F(DemoBagTest, BadBagsAreRefusedNamingFileAndProblem) {
+  EXPECT_NE(load_error({path("missing.bag")}).find("cannot read bag"),
+            std::string::npos);
+  std::ofstream(path("garbage.bag")) << "not a bag at all";
+  EXPECT_NE(load_error({path("garbage.bag")}).find("garbage.bag"),
+            std::string::npos);
+
+  write_bag("open.bag", episode(1, 3, 1.0), true, /*close=*/false);
+  const std::string active = load_error({path("open.bag.active")});
+  EXPECT_NE(active.find("rosbag reindex"), std::string::npos) << active;
+  EXPECT_NE(load_error({path("open.bag")}).find("cannot read bag"),
+            std::string::npos);
+
+  write_bag("whole.bag", join({episode(1, 50, 1.0), episode(2, 50, 2.0)}));
+  std::ifstream in(path("whole.bag"), std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+  std::ofstream(path("cut.bag"), std::ios::binary)
+      << bytes.substr(0, bytes.size() / 2);
+  const std::string cut = load_error({path("cut.bag")});
+  EXPECT_NE(cut.find("rosbag reindex"), std::string::npos) << cut;
+
+  write_bag("noinfo.bag", episode(1, 3, 1.0), /*with_info=*/false);
+  EXPECT_NE(load_error({path("noinfo.bag")}).find("no 'demo_info'"),
+            std::string::npos);
+  std::vector<Entry> no_actions;
+  for (auto& e : episode(1, 3, 1.0)) {
+    if (static_cast<int>(std::round(e.time * 1000)) % 10 == 0)
+      no_actions.push_back(e);
+  }
+  write_bag("noactions.bag", no_actions);
+  EXPECT_NE(load_error({path("noactions.bag")}).find("no 'action' messages"),
+            std::string::npos);
+  EXPECT_NE(
+      load_error({path("whole.bag")}, "walker2d").find("expected walker2d"),
+      std::string::npos);
+}
+
+TEST_F(DemoBagTest, WrongLengthsAndNonFiniteValuesAreRefused) {
+  auto short_obs = episode(1, 3, 1.0);
+  Observation o;
+  o.header.stamp = ros::Time(1.01);
+  o.episode = 1;
+  o.step = 1;
+  o.observation.assign(kObs - 1, 0.0);
+  short_obs[2] = {
+      1.01, [o](DemoBagWriter& w, const ros::Time& at) { w.write(at, o); }};
+  write_bag("short.bag", short_obs);
+  const std::string message = load_error({path("short.bag")});
+  EXPECT_NE(message.find(
+                "episode 1, step 1: observation has 10 values; hopper has 11"),
+            std::string::npos)
+      << message;
+
+  auto nan_obs = episode(1, 3, 1.0);
+  o.observation.assign(kObs, std::nan(""));
+  nan_obs[2] = {1.01,
+                [o](DemoBagWriter& w, const ros::Time& at) { w.write(at, o); }};
+  write_bag("nan.bag", nan_obs);
+  EXPECT_NE(load_error({path("nan.bag")}).find("non-finite"),
+            std::string::npos);
+}
+
+TEST_F(DemoBagTest, BagsOfDifferentTasksDoNotCombine) {
+  write_bag("hopper.bag", episode(1, 3, 1.0));
+  {
+    DemoBagWriter w(path("walker.bag"));
+    DemoInfo walker = info("walker2d");
+    walker.observation_dim = 17;
+    walker.action_dim = 6;
+    w.write(ros::Time(0.5), walker);
+    Observation o;
+    o.episode = 1;
+    o.observation.assign(17, 0.0);
+    w.write(ros::Time(1.0), o);
+    o.step = 1;
+    o.terminated = true;
+    w.write(ros::Time(1.1), o);
+    Action a;
+    a.action.assign(6, 0.0);
+    w.write(ros::Time(1.05), a);
+    w.close();
+  }
+  EXPECT_NE(load_error({path("hopper.bag"), path("walker.bag")})
+                .find("cannot combine demonstrations of walker2d"),
+            std::string::npos);
+}
+
+TEST_F(DemoBagTest, ImportedReferenceDemonstrationsKeepTheirNumbers) {
+  const std::string reference = test::reference_dir();
+  if (reference.empty())
+    GTEST_SKIP() << "reference folder absent: import not checked";
+  const std::string bag = path("hopper_ref.bag");
+  const std::string command = std::string(HAIRL_IMPORT_TOOL) + " " + reference +
+                              "/hierairl/Hopper-v2_sample.torch " + bag +
+                              " --models " + HAIRL_MODEL_DIR + " 2>&1";
+  FILE* out = popen(command.c_str(), "r");
+  ASSERT_NE(out, nullptr);
+  std::string text;
+  char buffer[512];
+  while (fgets(buffer, sizeof(buffer), out)) text += buffer;
+  ASSERT_EQ(pclose(out), 0) << text;
+  EXPECT_NE(
+      text.find(
+          "13 trajectories, 10959 steps of hopper, return 3139.85 +- 712.02"),
+      std::string::npos)
+      << text;
+  const Demonstrations d = load_demo_bags({bag}, "hopper");
+  ASSERT_EQ(d.episodes.size(), 13u);
+  EXPECT_EQ(d.steps(), 10959u);
+  double mean = 0, var = 0;
+  for (const auto& e : d.episodes) mean += e.total_reward() / 13;
+  for (const auto& e : d.episodes)
+    var += std::pow(e.total_reward() - mean, 2) / 13;
+  EXPECT_NEAR(mean, 3139.85, 0.005);
+  EXPECT_NEAR(std::sqrt(var), 712.02, 0.005);
+  int truncated = 0;
+  for (const auto& e : d.episodes) truncated += !e.terminated;
+  EXPECT_EQ(truncated, 8);  // the eight 1000-step trajectories
+  EXPECT_FALSE(d.annotated());
+}
+
+}  // namespace
+}  // namespace hairl
