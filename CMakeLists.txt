@@ -104,6 +104,11 @@ target_include_directories(policy_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(policy_node hairl_learning ${catkin_LIBRARIES})
 add_dependencies(policy_node ${PROJECT_NAME}_generate_messages_cpp)
 
+add_executable(demo_recorder src/nodes/demo_recorder.cpp)
+target_include_directories(demo_recorder PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(demo_recorder hairl_ros ${catkin_LIBRARIES})
+add_dependencies(demo_recorder ${PROJECT_NAME}_generate_messages_cpp)
+
 # Benchmarks (make bench).
 add_executable(hairl_bench src/tools/hairl_bench.cpp)
 target_link_libraries(hairl_bench hairl_core)
@@ -132,7 +137,7 @@ target_link_libraries(sim_demo ${catkin_LIBRARIES})
 add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 
 install(TARGETS hairl_core hairl_learning hairl_ros hairl_import hairl_demos
-  hairl_bench_demos
+  hairl_bench_demos demo_recorder
   sim_node policy_node hairl_bench
   hairl_bench_policy hairl_bench_ros sim_demo train_expert watch_episodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -191,6 +196,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sim_node ${catkin_LIBRARIES})
   add_dependencies(test_sim_node sim_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/ros/sim_node_realtime.test DEPENDENCIES test_sim_node)
+
+  add_rostest_gtest(test_record test/ros/record.test test/ros/test_record.cpp)
+  target_include_directories(test_record PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_record hairl_ros ${catkin_LIBRARIES})
+  add_dependencies(test_record sim_node policy_node demo_recorder
+    ${PROJECT_NAME}_generate_messages_cpp)
 
   add_rostest_gtest(test_policy_node test/ros/deploy.test
     test/ros/test_policy_node.cpp)

@@ -1,5 +1,5 @@
-# The policy's option changed (or an episode started): watch skills switch
-# with `rostopic echo /policy_node/option`.
+# The policy's option or its lock changed (or an episode started): watch
+# skills switch with `rostopic echo /policy_node/option`.
 Header header        # the observation's header
 uint64 episode
 uint32 step

@@ -102,24 +102,32 @@ class PolicyNode {
     action.header = obs->header;
     action.action.assign(decision.action.data(),
                          decision.action.data() + decision.action.size());
-    action.option = decision.option;
-    action.option_probabilities.assign(
-        decision.option_probs.data(),
-        decision.option_probs.data() + decision.option_probs.size());
+    // A flat policy has no options to report: demonstrations recorded
+    // from it are unannotated.
+    const bool has_options = runner_->num_options() > 1;
+    action.option = has_options ? decision.option : -1;
+    if (has_options) {
+      action.option_probabilities.assign(
+          decision.option_probs.data(),
+          decision.option_probs.data() + decision.option_probs.size());
+    }
     action_pub_.publish(action);
     last_action_ = action;
     last_episode_ = obs->episode;
 
-    if (decision.option != last_option_) {
+    const bool locked = runner_->locked_option() >= 0;
+    if (has_options &&
+        (decision.option != last_option_ || locked != last_locked_)) {
       hairl::OptionSwitch change;
       change.header = obs->header;
       change.episode = obs->episode;
       change.step = obs->step;
       change.previous = last_option_;
       change.option = decision.option;
-      change.locked = runner_->locked_option() >= 0;
+      change.locked = locked;
       option_pub_.publish(change);
       last_option_ = decision.option;
+      last_locked_ = locked;
     }
   }
 
@@ -177,6 +185,7 @@ class PolicyNode {
   std::string expected_task_;
   std::unique_ptr<hairl::PolicyRunner> runner_;
   int last_option_ = -1;
+  bool last_locked_ = false;
   hairl::Action last_action_;  // the answer to the latest observation
   uint64_t last_episode_ = 0;
   ros::Publisher action_pub_;

@@ -35,6 +35,15 @@ void DemoBagWriter::write(const ros::Time& time, const Action& action) {
   bag_->write(DemoTopics::kAction, time, action);
 }
 
+void DemoBagWriter::write(const ros::Time& time,
+                          const sensor_msgs::JointState& joints) {
+  bag_->write(DemoTopics::kJointStates, time, joints);
+}
+void DemoBagWriter::write(const ros::Time& time,
+                          const rosgraph_msgs::Clock& clock) {
+  bag_->write(DemoTopics::kClock, time, clock);
+}
+
 void DemoBagWriter::close() {
   if (!bag_->isOpen()) return;
   bag_->close();

@@ -90,8 +90,8 @@ TEST_F(Deploy, TheShippedExpertRunsWholeEpisodes) {
   ASSERT_GT(actions_.size(), 100u);
   for (const auto& a : actions_) {
     ASSERT_EQ(a.action.size(), 3u);
-    EXPECT_EQ(a.option, 0);  // a flat expert has one option
-    EXPECT_EQ(a.option_probabilities.size(), 1u);
+    EXPECT_EQ(a.option, -1);  // a flat expert has no options to report
+    EXPECT_TRUE(a.option_probabilities.empty());
   }
   // The action stamped for an observation carries that observation's stamp.
   bool matched = false;
@@ -119,10 +119,13 @@ TEST_F(Deploy, HotSwapLocksOptionsAndRefusesBadRequestsWhileActing) {
       ASSERT_EQ(actions_[i].option, 2) << "action " << i;
       ASSERT_EQ(actions_[i].option_probabilities.size(), 4u);
     }
-    ASSERT_FALSE(switches_.empty());
-    EXPECT_EQ(switches_.back().option, 2);
-    EXPECT_TRUE(switches_.back().locked);
   }
+  // The switch to the locked option reaches a watcher of ~option.
+  EXPECT_TRUE(wait_for([&] {
+    std::lock_guard<std::mutex> guard(mutex_);
+    return !switches_.empty() && switches_.back().option == 2 &&
+           switches_.back().locked;
+  }));
 
   hairl::SetOption out_of_range;
   out_of_range.request.option = 7;

@@ -8,6 +8,8 @@
 #include <hairl/DemoInfo.h>
 #include <hairl/Observation.h>
 #include <ros/time.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/JointState.h>
 
 #include <memory>
 #include <stdexcept>
@@ -33,6 +35,8 @@ struct DemoTopics {
   static constexpr const char* kObservation = "observation";
   static constexpr const char* kAction = "action";
   static constexpr const char* kInfo = "demo_info";
+  static constexpr const char* kJointStates = "joint_states";
+  static constexpr const char* kClock = "/clock";
 };
 
 // Writes to `path`.active and renames it to `path` on close(), so that a bag
@@ -48,6 +52,9 @@ class DemoBagWriter {
   void write(const ros::Time& time, const DemoInfo& info);
   void write(const ros::Time& time, const Observation& observation);
   void write(const ros::Time& time, const Action& action);
+  // Recorded for users' tools (rqt_bag, rostopic echo -b); not read back.
+  void write(const ros::Time& time, const sensor_msgs::JointState& joints);
+  void write(const ros::Time& time, const rosgraph_msgs::Clock& clock);
   void close();
   const std::string& path() const { return path_; }
 
