@@ -22,9 +22,9 @@ find_package(Torch REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 add_message_files(FILES Action.msg DemoInfo.msg Observation.msg
-  OptionSwitch.msg)
-add_service_files(FILES GetInfo.srv LoadCheckpoint.srv Reset.srv SetOption.srv
-  Step.srv)
+  OptionSwitch.msg RecordProgress.msg)
+add_service_files(FILES GetInfo.srv LoadCheckpoint.srv RecordDemos.srv Reset.srv
+  SetOption.srv Step.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 # Downstream catkin packages get MuJoCo's and Eigen's paths through catkin.
@@ -76,7 +76,7 @@ target_link_libraries(hairl_learning PUBLIC hairl_core ${TORCH_LIBRARIES})
 target_precompile_headers(hairl_learning PRIVATE <torch/torch.h>)
 
 # The ROS adapter: demonstration bags (rosbag, no master needed).
-add_library(hairl_ros src/ros/demo_bag.cpp)
+add_library(hairl_ros src/ros/demo_bag.cpp src/ros/demo_recording.cpp)
 target_include_directories(hairl_ros PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_ros PUBLIC hairl_core ${catkin_LIBRARIES})
 add_dependencies(hairl_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -109,6 +109,11 @@ target_include_directories(demo_recorder PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(demo_recorder hairl_ros ${catkin_LIBRARIES})
 add_dependencies(demo_recorder ${PROJECT_NAME}_generate_messages_cpp)
 
+add_executable(trainer_node src/nodes/trainer_node.cpp)
+target_include_directories(trainer_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(trainer_node hairl_ros ${catkin_LIBRARIES})
+add_dependencies(trainer_node ${PROJECT_NAME}_generate_messages_cpp)
+
 # Benchmarks (make bench).
 add_executable(hairl_bench src/tools/hairl_bench.cpp)
 target_link_libraries(hairl_bench hairl_core)
@@ -137,7 +142,7 @@ target_link_libraries(sim_demo ${catkin_LIBRARIES})
 add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 
 install(TARGETS hairl_core hairl_learning hairl_ros hairl_import hairl_demos
-  hairl_bench_demos demo_recorder
+  hairl_bench_demos demo_recorder trainer_node
   sim_node policy_node hairl_bench
   hairl_bench_policy hairl_bench_ros sim_demo train_expert watch_episodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -200,7 +205,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_record test/ros/record.test test/ros/test_record.cpp)
   target_include_directories(test_record PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_record hairl_ros ${catkin_LIBRARIES})
-  add_dependencies(test_record sim_node policy_node demo_recorder
+  add_dependencies(test_record sim_node policy_node demo_recorder trainer_node
     ${PROJECT_NAME}_generate_messages_cpp)
 
   add_rostest_gtest(test_policy_node test/ros/deploy.test

@@ -2,7 +2,10 @@
 // closed bag that reads back with the actions the policy published.
 #include <gtest/gtest.h>
 #include <hairl/Action.h>
+#include <hairl/RecordDemos.h>
+#include <hairl/RecordProgress.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <mutex>
 #include <set>
@@ -58,6 +61,75 @@ TEST(Record, ThreeEpisodesReadBackWithThePublishedActions) {
   }
   // The probe may have missed the first actions before it connected.
   EXPECT_GT(matched, total * 9 / 10);
+  std::remove(bag.c_str());
+}
+
+TEST(Record, TrainerRecordsDemosOnRequestAndRefusesASecondRecording) {
+  ros::NodeHandle nh;
+  ASSERT_TRUE(ros::service::waitForService("/trainer_node/record_demos",
+                                           ros::Duration(30)));
+  std::mutex mutex;
+  std::vector<hairl::RecordProgress> progress;
+  ros::Subscriber sub = nh.subscribe<hairl::RecordProgress>(
+      "/trainer_node/record_progress", 100,
+      [&](const hairl::RecordProgress::ConstPtr& p) {
+        std::lock_guard<std::mutex> lock(mutex);
+        progress.push_back(*p);
+      });
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  ASSERT_TRUE(wait_for([&] { return sub.getNumPublishers() > 0; }));
+  const std::string bag = ::testing::TempDir() + "hairl_service_" +
+                          std::to_string(::getpid()) + ".bag";
+  hairl::RecordDemos request;
+  request.request.bag = bag;
+  request.request.episodes = 2;
+  request.request.source = "test";
+  ASSERT_TRUE(ros::service::call("/trainer_node/record_demos", request));
+  ASSERT_TRUE(request.response.success) << request.response.message;
+  hairl::RecordDemos second = request;
+  ASSERT_TRUE(ros::service::call("/trainer_node/record_demos", second));
+  EXPECT_FALSE(second.response.success);
+  EXPECT_NE(second.response.message.find("is running"), std::string::npos);
+
+  ASSERT_TRUE(wait_for(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return !progress.empty() && progress.back().done;
+      },
+      60.0));
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    EXPECT_EQ(progress.back().episodes, 2u);
+    EXPECT_GE(progress.size(), 3u);  // one per episode, then done
+  }
+  const hairl::Demonstrations demos = hairl::load_demo_bags({bag}, "hopper");
+  EXPECT_EQ(demos.episodes.size(), 2u);
+  std::remove(bag.c_str());
+}
+
+TEST(Record, CtrlCMidEpisodeKeepsEveryFinishedEpisode) {
+  const std::string bag = ::testing::TempDir() + "hairl_ctrlc_" +
+                          std::to_string(::getpid()) + ".bag";
+  // An unbounded recording interrupted after 3 s (about nine episodes).
+  const std::string command =
+      "timeout -s INT 3 rosrun hairl demo_recorder __name:=ctrlc_recorder "
+      "_bag:=" +
+      bag + " _episodes:=0 2>&1";
+  FILE* out = popen(command.c_str(), "r");
+  ASSERT_NE(out, nullptr);
+  std::string text;
+  char buffer[512];
+  while (fgets(buffer, sizeof(buffer), out)) text += buffer;
+  pclose(out);
+  ASSERT_TRUE(exists(bag)) << text;
+  EXPECT_FALSE(exists(bag + ".active"));
+  EXPECT_NE(text.find("whole episode(s)"), std::string::npos) << text;
+  hairl::DemoLoadReport report;
+  const hairl::Demonstrations demos =
+      hairl::load_demo_bags({bag}, "hopper", &report);
+  EXPECT_GE(demos.episodes.size(), 2u);
+  EXPECT_LE(report.incomplete_dropped, 1);  // the one Ctrl-C cut short
   std::remove(bag.c_str());
 }
 
