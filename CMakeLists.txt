@@ -92,6 +92,11 @@ target_link_libraries(hairl_bench_demos hairl_ros)
 add_executable(hairl_demos src/tools/hairl_demos.cpp)
 target_include_directories(hairl_demos PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_demos hairl_ros)
+# The demonstration tools are on PATH once devel/setup.bash is sourced.
+set_target_properties(hairl_import hairl_demos PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS hairl_import hairl_demos
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 
 # Nodes: translation between ROS and the core, nothing more.
 add_executable(sim_node src/nodes/sim_node.cpp)
@@ -141,8 +146,7 @@ target_include_directories(sim_demo PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim_demo ${catkin_LIBRARIES})
 add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 
-install(TARGETS hairl_core hairl_learning hairl_ros hairl_import hairl_demos
-  hairl_bench_demos demo_recorder trainer_node
+install(TARGETS hairl_core hairl_learning hairl_ros hairl_bench_demos demo_recorder trainer_node
   sim_node policy_node hairl_bench
   hairl_bench_policy hairl_bench_ros sim_demo train_expert watch_episodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

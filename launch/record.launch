@@ -12,6 +12,7 @@
   <arg name="mode" default="lockstep" doc="lockstep or realtime"/>
   <arg name="seed" default="0" doc="seed of the episodes and of the policy's sampling"/>
   <arg name="use_sim_time" default="true" doc="publish /clock from the simulation"/>
+  <arg name="required" default="true" doc="end the launch when the recording ends"/>
 
   <include file="$(find hairl)/launch/sim.launch">
     <arg name="task" value="$(arg task)"/>
@@ -26,7 +27,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="task" value="$(arg task)"/>
   </node>
-  <node name="demo_recorder" pkg="hairl" type="demo_recorder" output="screen" required="true">
+  <node name="demo_recorder" pkg="hairl" type="demo_recorder" output="screen" required="$(arg required)">
     <param name="bag" value="$(arg bag)"/>
     <param name="episodes" value="$(arg episodes)"/>
     <param name="source" value="$(arg checkpoint)"/>
