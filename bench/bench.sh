@@ -24,6 +24,7 @@ rate_file=$(mktemp)
   until rosparam get /run_id > /dev/null 2>&1; do sleep 0.2; done
   rosrun hairl hairl_bench_ros _steps:=5000 _raw_env_rate:="$raw_env_rate"
   kill -INT $launch; wait $launch || true
+  sleep 3  # let the nodes' shutdown finish before timing microseconds
   echo
   rosrun hairl hairl_bench_policy --calls 20000
   echo

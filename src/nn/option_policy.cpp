@@ -59,11 +59,13 @@ torch::Tensor OptionPolicyImpl::option_logits(
   const int64_t width = e / heads;
   const torch::Tensor is_initial = prev_option.eq(n).unsqueeze(-1);
   // Rows at an episode's start take the initial-option MLP; a batch of only
-  // such rows (or of none) computes one branch.
-  const bool any_initial = is_initial.any().item<bool>();
-  if (any_initial && is_initial.all().item<bool>()) {
-    return initial_->forward(normalized);
-  }
+  // such rows (or of none) computes one branch. One row (deployment) is
+  // told apart without tensor reductions.
+  const int64_t initial_rows = batch == 1
+                                   ? int64_t{prev_option.item<int64_t>() == n}
+                                   : is_initial.sum().item<int64_t>();
+  if (initial_rows == batch) return initial_->forward(normalized);
+  const bool any_initial = initial_rows > 0;
 
   const torch::Tensor state =
       state_norm_(torch::relu(state_embedding_(normalized)));
