@@ -26,14 +26,7 @@ hairl::DemoInfo sim_info(const std::string& sim, const std::string& source) {
   if (!ros::service::call(sim + "/get_info", info)) {
     throw std::runtime_error(sim + "/get_info failed");
   }
-  hairl::DemoInfo demo;
-  demo.header.stamp = ros::Time::now();
-  demo.task = info.response.task;
-  demo.observation_dim = info.response.observation_dim;
-  demo.action_dim = info.response.action_dim;
-  demo.dt = info.response.dt;
-  demo.source = source;
-  return demo;
+  return hairl::demo_info(info.response, source);
 }
 
 }  // namespace

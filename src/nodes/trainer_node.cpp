@@ -46,13 +46,7 @@ class TrainerNode {
       res.message = "no simulator answers " + sim_ + "/get_info";
       return true;
     }
-    hairl::DemoInfo demo;
-    demo.header.stamp = ros::Time::now();
-    demo.task = info.response.task;
-    demo.observation_dim = info.response.observation_dim;
-    demo.action_dim = info.response.action_dim;
-    demo.dt = info.response.dt;
-    demo.source = req.source;
+    const hairl::DemoInfo demo = hairl::demo_info(info.response, req.source);
     try {
       recording_ = std::make_unique<hairl::DemoRecording>(
           req.bag, demo, static_cast<int>(req.episodes));

@@ -11,6 +11,17 @@ ros::Time receive_time() {
 }
 }  // namespace
 
+DemoInfo demo_info(const GetInfo::Response& sim, const std::string& source) {
+  DemoInfo info;
+  info.header.stamp = ros::Time::now();
+  info.task = sim.task;
+  info.observation_dim = sim.observation_dim;
+  info.action_dim = sim.action_dim;
+  info.dt = sim.dt;
+  info.source = source;
+  return info;
+}
+
 DemoRecording::DemoRecording(const std::string& bag, const DemoInfo& info,
                              int episodes)
     : writer_(bag), wanted_(episodes) {

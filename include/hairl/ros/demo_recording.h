@@ -3,6 +3,8 @@
 // ~record_demos both record through it.
 #pragma once
 
+#include <hairl/GetInfo.h>
+
 #include <cstdint>
 #include <set>
 #include <string>
@@ -10,6 +12,9 @@
 #include "hairl/ros/demo_bag.h"
 
 namespace hairl {
+
+// A bag's demo_info for the simulator that ~get_info describes.
+DemoInfo demo_info(const GetInfo::Response& sim, const std::string& source);
 
 class DemoRecording {
  public:
