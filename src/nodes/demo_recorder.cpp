@@ -94,10 +94,12 @@ int main(int argc, char** argv) {
     ROS_FATAL("demo_recorder: %s", e.what());
     return 1;
   }
-  std::printf("demo_recorder: %d whole episode(s), %llu steps in %s\n",
-              recording->episodes(),
-              static_cast<unsigned long long>(recording->steps()),
-              recording->path().c_str());
+  std::printf(
+      "demo_recorder: %d whole episode(s), %llu steps in %s (%d skipped: "
+      "actions missing)\n",
+      recording->episodes(),
+      static_cast<unsigned long long>(recording->steps()),
+      recording->path().c_str(), recording->skipped());
   std::fflush(stdout);
   ros::shutdown();
   return 0;

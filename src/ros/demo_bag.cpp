@@ -172,11 +172,14 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
     // Stamped actions answer the observation with that stamp.
     std::unordered_map<uint64_t, const Action*> by_stamp;
     by_stamp.reserve(bag.actions.size());
+    size_t stamped = 0;
     for (const auto& a : bag.actions) {
       if (!a.msg.header.stamp.isZero()) {
         by_stamp[a.msg.header.stamp.toNSec()] = &a.msg;
+        ++stamped;
       }
     }
+    const bool all_stamped = stamped == bag.actions.size();
     // An unstamped controller's action for a step is the one it held when
     // the next observation was recorded.
     auto held_at = [&](const ros::Time& time) -> const Action* {
@@ -221,11 +224,12 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
         const auto found = step.msg.header.stamp.isZero()
                                ? by_stamp.end()
                                : by_stamp.find(step.msg.header.stamp.toNSec());
-        const Action* action =
-            found != by_stamp.end() ? found->second : held_at(next.time);
-        if (action == nullptr) {
-          throw DemoBagError(at + ": no action was recorded for this step");
-        }
+        // A policy stamps every action: one without its match was lost, and
+        // an older action must not stand in for it.
+        const Action* action = found != by_stamp.end() ? found->second
+                               : all_stamped           ? nullptr
+                                                       : held_at(next.time);
+        if (action == nullptr) break;  // counted and dropped below
         if (action->action.size() != static_cast<size_t>(demos.action_size)) {
           throw DemoBagError(at + ": action has " +
                              std::to_string(action->action.size()) +
@@ -240,6 +244,10 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
         episode.rewards[t] = next.msg.reward;
         labelled &= action->option >= 0;
         options.push_back(action->option);
+      }
+      if (options.size() < length) {
+        ++r.unanswered_dropped;
+        continue;
       }
       if (labelled) episode.options = std::move(options);
       demos.episodes.push_back(std::move(episode));
@@ -259,6 +267,11 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
   if (r.gaps_dropped > 0) {
     r.warnings.push_back(std::to_string(r.gaps_dropped) +
                          " episode(s) with gaps in their step indices dropped");
+  }
+  if (r.unanswered_dropped > 0) {
+    r.warnings.push_back(std::to_string(r.unanswered_dropped) +
+                         " episode(s) with a step that has no recorded action "
+                         "dropped");
   }
   if (all.episodes.empty()) {
     throw DemoBagError("no complete episode in the given bag(s)");

@@ -35,16 +35,38 @@ DemoRecording::DemoRecording(const std::string& bag, const DemoInfo& info,
 void DemoRecording::add(const Observation& observation) {
   if (done()) return;
   writer_.write(receive_time(), observation);
-  if (observation.step == 0) started_.insert(observation.episode);
-  if ((observation.terminated || observation.truncated) &&
-      started_.erase(observation.episode) > 0) {
+  if (observation.step == 0) started_[observation.episode].clear();
+  const auto episode = started_.find(observation.episode);
+  if (episode == started_.end()) return;
+  if (!observation.terminated && !observation.truncated) {
+    episode->second.push_back(observation.header.stamp.toNSec());
+    return;
+  }
+  // The last step's action may still be on its way; every earlier one must
+  // have arrived.
+  bool whole = true;
+  if (!unstamped_actions_) {
+    for (size_t i = 0; i + 1 < episode->second.size(); ++i) {
+      whole &= action_stamps_.count(episode->second[i]) > 0;
+    }
+  }
+  started_.erase(episode);
+  if (whole) {
     ++finished_;
     steps_ += observation.step;
+  } else {
+    ++skipped_;
   }
 }
 
 void DemoRecording::add(const Action& action) {
-  if (!done()) writer_.write(receive_time(), action);
+  if (done()) return;
+  writer_.write(receive_time(), action);
+  if (action.header.stamp.isZero()) {
+    unstamped_actions_ = true;
+  } else {
+    action_stamps_.insert(action.header.stamp.toNSec());
+  }
 }
 
 void DemoRecording::add(const sensor_msgs::JointState& joints) {

@@ -6,8 +6,11 @@
 #include <hairl/GetInfo.h>
 
 #include <cstdint>
+#include <map>
 #include <set>
 #include <string>
+#include <unordered_set>
+#include <vector>
 
 #include "hairl/ros/demo_bag.h"
 
@@ -31,7 +34,9 @@ class DemoRecording {
   void add(const rosgraph_msgs::Clock& clock);
 
   bool done() const { return wanted_ > 0 && finished_ >= wanted_; }
+  // Whole episodes recorded; `skipped()` ended with actions missing.
   int episodes() const { return finished_; }
+  int skipped() const { return skipped_; }
   int wanted() const { return wanted_; }
   uint64_t steps() const { return steps_; }
   const std::string& path() const { return writer_.path(); }
@@ -42,8 +47,14 @@ class DemoRecording {
   DemoBagWriter writer_;
   int wanted_;
   int finished_ = 0;
+  int skipped_ = 0;
   uint64_t steps_ = 0;
-  std::set<uint64_t> started_;  // episodes seen from their first step
+  // Episodes seen from their first step, with their observations' stamps:
+  // an episode counts only if the policy's action for each of them came in
+  // (one sent before this recorder's subscription was connected is lost).
+  std::map<uint64_t, std::vector<uint64_t>> started_;
+  std::unordered_set<uint64_t> action_stamps_;
+  bool unstamped_actions_ = false;  // a controller that cannot be checked so
 };
 
 }  // namespace hairl
