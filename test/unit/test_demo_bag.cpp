@@ -132,16 +132,19 @@ TEST_F(DemoBagTest, IncompleteGappedAndRepeatedEpisodesAreReported) {
   gapped.erase(gapped.begin() + 4);  // drops the observation of step 2
   auto repeated = episode(4, 3, 4.0);
   repeated.push_back(repeated.front());  // the simulator's resend
+  auto unanswered = episode(5, 4, 5.0);
+  unanswered.erase(unanswered.begin() + 1);  // the action of step 0 was lost
   write_bag("mixed.bag",
             join({episode(1, 5, 1.0), episode(2, 4, 2.0, -1, false), gapped,
-                  repeated}));
+                  repeated, unanswered}));
   DemoLoadReport report;
   const Demonstrations d = load_demo_bags({path("mixed.bag")}, "", &report);
   EXPECT_EQ(d.episodes.size(), 2u);
   EXPECT_EQ(report.incomplete_dropped, 1);
   EXPECT_EQ(report.gaps_dropped, 1);
   EXPECT_EQ(report.repeats_dropped, 1);
-  EXPECT_EQ(report.warnings.size(), 2u);
+  EXPECT_EQ(report.unanswered_dropped, 1);
+  EXPECT_EQ(report.warnings.size(), 3u);
 }
 
 TEST_F(DemoBagTest, UnstampedActionsAreTheOnesHeldAtTheNextObservation) {
