@@ -10,6 +10,7 @@
 #include <mutex>
 #include <set>
 
+#include "../command.h"
 #include "hairl/ros/demo_bag.h"
 #include "ros_test_helpers.h"
 
@@ -116,12 +117,7 @@ TEST(Record, CtrlCMidEpisodeKeepsEveryFinishedEpisode) {
       "timeout -s INT 3 rosrun hairl demo_recorder __name:=ctrlc_recorder "
       "_bag:=" +
       bag + " _episodes:=0 2>&1";
-  FILE* out = popen(command.c_str(), "r");
-  ASSERT_NE(out, nullptr);
-  std::string text;
-  char buffer[512];
-  while (fgets(buffer, sizeof(buffer), out)) text += buffer;
-  pclose(out);
+  const std::string text = hairl::test::run_command(command).output;
   ASSERT_TRUE(exists(bag)) << text;
   EXPECT_FALSE(exists(bag + ".active"));
   EXPECT_NE(text.find("whole episode(s)"), std::string::npos) << text;

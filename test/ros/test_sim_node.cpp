@@ -22,6 +22,7 @@
 #include <tuple>
 #include <utility>
 
+#include "../command.h"
 #include "ros_test_helpers.h"
 
 namespace {
@@ -263,12 +264,8 @@ std::pair<int, std::string> run_sim_node(const std::string& args) {
   static int runs = 0;
   const std::string command = "rosrun hairl sim_node __name:=bad_sim_" +
                               std::to_string(++runs) + " " + args + " 2>&1";
-  FILE* out = popen(command.c_str(), "r");
-  if (out == nullptr) return {-1, "popen failed"};
-  std::string text;
-  char buffer[512];
-  while (fgets(buffer, sizeof(buffer), out)) text += buffer;
-  return {pclose(out), text};
+  const hairl::test::CommandResult result = hairl::test::run_command(command);
+  return {result.status, result.output};
 }
 
 TEST_F(Lockstep, BadModelPathFailsAtStartWithMujocosError) {

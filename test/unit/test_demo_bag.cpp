@@ -8,6 +8,7 @@
 #include <functional>
 #include <iterator>
 
+#include "../command.h"
 #include "hairl/ros/demo_bag.h"
 #include "test_helpers.h"
 
@@ -277,12 +278,9 @@ TEST_F(DemoBagTest, ImportedReferenceDemonstrationsKeepTheirNumbers) {
   const std::string command = std::string(HAIRL_IMPORT_TOOL) + " " + reference +
                               "/hierairl/Hopper-v2_sample.torch " + bag +
                               " --models " + HAIRL_MODEL_DIR + " 2>&1";
-  FILE* out = popen(command.c_str(), "r");
-  ASSERT_NE(out, nullptr);
-  std::string text;
-  char buffer[512];
-  while (fgets(buffer, sizeof(buffer), out)) text += buffer;
-  ASSERT_EQ(pclose(out), 0) << text;
+  const test::CommandResult run = test::run_command(command);
+  const std::string& text = run.output;
+  ASSERT_EQ(run.status, 0) << text;
   EXPECT_NE(
       text.find(
           "13 trajectories, 10959 steps of hopper, return 3139.85 +- 712.02"),
