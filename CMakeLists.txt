@@ -59,18 +59,24 @@ target_link_libraries(hairl_core PUBLIC mujoco::mujoco Eigen3::Eigen
 add_library(hairl_learning
   src/io/checked_file.cpp
   src/io/checkpoint.cpp
+  src/io/learning_curve.cpp
   src/io/metrics.cpp
+  src/il/estep.cpp
+  src/il/trainer.cpp
+  src/nn/discriminator.cpp
   src/nn/flat_policy.cpp
   src/nn/mlp.cpp
   src/nn/option_policy.cpp
   src/nn/policy.cpp
+  src/nn/posterior.cpp
   src/rl/collector.cpp
   src/rl/evaluation.cpp
   src/rl/expert_training.cpp
   src/rl/gae.cpp
   src/rl/policy_runner.cpp
   src/rl/ppo.cpp
-  src/rl/reward_scaler.cpp)
+  src/rl/reward_scaler.cpp
+  src/rl/segments.cpp)
 target_link_libraries(hairl_learning PUBLIC hairl_core ${TORCH_LIBRARIES})
 # <torch/torch.h> costs ~18 s per file: compile it once.
 target_precompile_headers(hairl_learning PRIVATE <torch/torch.h>)
@@ -140,6 +146,13 @@ target_link_libraries(train_expert hairl_learning)
 target_compile_definitions(train_expert PRIVATE
   HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
+# Learning from demonstrations without ROS running.
+add_executable(hairl_train src/tools/hairl_train.cpp)
+target_include_directories(hairl_train PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(hairl_train hairl_ros hairl_learning)
+target_compile_definitions(hairl_train PRIVATE
+  HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+
 # A scripted demo of the simulator node (make run).
 add_executable(sim_demo src/tools/sim_demo.cpp)
 target_include_directories(sim_demo PRIVATE ${catkin_INCLUDE_DIRS})
@@ -148,7 +161,8 @@ add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 
 install(TARGETS hairl_core hairl_learning hairl_ros hairl_bench_demos demo_recorder trainer_node
   sim_node policy_node hairl_bench
-  hairl_bench_policy hairl_bench_ros sim_demo train_expert watch_episodes
+  hairl_bench_policy hairl_bench_ros sim_demo train_expert hairl_train
+  watch_episodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -185,6 +199,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_policy.cpp
     test/unit/test_ppo.cpp
     test/unit/test_checkpoint.cpp
+    test/unit/test_imitation.cpp
     test/unit/main.cpp)
   target_link_libraries(test_learning hairl_learning)
   target_compile_definitions(test_learning PRIVATE ${test_definitions})

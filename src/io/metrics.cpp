@@ -1,11 +1,15 @@
 #include "hairl/io/metrics.h"
 
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
+#include "hairl/io/checked_file.h"
+
 namespace hairl {
 
-CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns)
+CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns,
+               int64_t resume_after)
     : columns_(columns.size()) {
   std::string header;
   for (const auto& c : columns) header += (header.empty() ? "" : ",") + c;
@@ -15,6 +19,17 @@ CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns)
   if (exists && first != header) {
     throw std::runtime_error("metrics file '" + path +
                              "' has other columns; expected: " + header);
+  }
+  if (exists && resume_after >= 0) {
+    std::string kept = header + '\n';
+    for (std::string line; std::getline(existing, line);) {
+      if (!line.empty() && std::atof(line.c_str()) <= resume_after) {
+        kept += line + '\n';
+      }
+    }
+    write_atomically(path, [&kept](const std::string& temporary) {
+      std::ofstream(temporary) << kept;
+    });
   }
   out_.open(path, std::ios::app);
   if (!out_)

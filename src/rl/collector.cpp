@@ -136,4 +136,96 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
   return r;
 }
 
+void Collector::save(torch::serialize::OutputArchive& archive) const {
+  const std::vector<EnvState> states = batch_.state();
+  for (size_t i = 0; i < states.size(); ++i) {
+    const EnvState& e = states[i];
+    torch::serialize::OutputArchive env;
+    env.write("rng", c10::IValue(e.rng));
+    env.write("data", torch::from_blob(
+                          const_cast<unsigned char*>(e.data.data()),
+                          {static_cast<int64_t>(e.data.size())}, torch::kUInt8)
+                          .clone());
+    env.write("observation",
+              torch::from_blob(const_cast<double*>(e.observation.data()),
+                               {e.observation.size()}, torch::kDouble)
+                  .clone());
+    env.write("time", c10::IValue(e.time));
+    env.write("counters",
+              torch::tensor({static_cast<int64_t>(e.step),
+                             static_cast<int64_t>(e.episode),
+                             static_cast<int64_t>(e.total_steps),
+                             static_cast<int64_t>(e.last.terminated),
+                             static_cast<int64_t>(e.last.truncated)}));
+    env.write("reward", c10::IValue(e.last.reward));
+    archive.write("env" + std::to_string(i), env);
+  }
+  archive.write("prev_options", prev_options_.defined()
+                                    ? prev_options_
+                                    : torch::empty({0}, torch::kLong));
+  // from_blob, not torch::tensor: that would round doubles to float.
+  archive.write("episode_return",
+                torch::from_blob(const_cast<double*>(episode_return_.data()),
+                                 {static_cast<int64_t>(episode_return_.size())},
+                                 torch::kDouble)
+                    .clone());
+  archive.write("episode_length",
+                torch::tensor(std::vector<int64_t>(episode_length_.begin(),
+                                                   episode_length_.end())));
+}
+
+void Collector::load(torch::serialize::InputArchive& archive) {
+  std::vector<EnvState> states(batch_.size());
+  for (size_t i = 0; i < states.size(); ++i) {
+    EnvState& e = states[i];
+    torch::serialize::InputArchive env;
+    archive.read("env" + std::to_string(i), env);
+    c10::IValue value;
+    env.read("rng", value);
+    e.rng = value.toStringRef();
+    torch::Tensor data, observation, counters;
+    env.read("data", data);
+    env.read("observation", observation);
+    env.read("counters", counters);
+    data = data.contiguous();
+    e.data.assign(data.data_ptr<uint8_t>(),
+                  data.data_ptr<uint8_t>() + data.numel());
+    observation = observation.to(torch::kDouble).contiguous();
+    e.observation = Eigen::Map<const Eigen::VectorXd>(
+        observation.data_ptr<double>(), observation.numel());
+    env.read("time", value);
+    e.time = value.toDouble();
+    env.read("reward", value);
+    e.last.reward = value.toDouble();
+    if (counters.numel() != 5) {
+      throw std::invalid_argument("collector state: malformed counters");
+    }
+    const auto c = counters.accessor<int64_t, 1>();
+    e.step = static_cast<int>(c[0]);
+    e.episode = static_cast<uint64_t>(c[1]);
+    e.total_steps = static_cast<uint64_t>(c[2]);
+    e.last.terminated = c[3] != 0;
+    e.last.truncated = c[4] != 0;
+  }
+  torch::Tensor prev, returns, lengths;
+  archive.read("prev_options", prev);
+  archive.read("episode_return", returns);
+  archive.read("episode_length", lengths);
+  const int64_t envs = batch_.size();
+  if ((prev.numel() != 0 && prev.numel() != envs) || returns.numel() != envs ||
+      lengths.numel() != envs) {
+    throw std::invalid_argument(
+        "collector state is for another number of environments; expected " +
+        std::to_string(envs));
+  }
+  batch_.set_state(states);
+  prev_options_ = prev.numel() == 0 ? torch::Tensor() : prev.clone();
+  returns = returns.to(torch::kDouble).contiguous();
+  lengths = lengths.to(torch::kLong).contiguous();
+  for (int64_t b = 0; b < envs; ++b) {
+    episode_return_[b] = returns.data_ptr<double>()[b];
+    episode_length_[b] = static_cast<int>(lengths.data_ptr<int64_t>()[b]);
+  }
+}
+
 }  // namespace hairl

@@ -34,34 +34,51 @@ double EpisodeStats::max() const {
 EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                              std::shared_ptr<const Task> task, int episodes,
                              uint64_t seed, bool deterministic) {
+  // All episodes at once, one batched policy call per step.
   const ControlRange range = control_range(*model);
-  Env env(model, std::move(task), seed);
-  EpisodeStats stats;
+  std::vector<std::unique_ptr<Env>> envs;
   for (int e = 0; e < episodes; ++e) {
-    const Eigen::VectorXd& obs = env.reset(derive_seed(seed, e));
-    torch::Tensor prev =
-        torch::full({1}, policy.initial_option(), torch::kLong);
-    double total = 0.0;
-    int length = 0;
-    Eigen::VectorXd action(env.action_size());
-    while (true) {
-      const torch::Tensor raw = torch::from_blob(
-          const_cast<double*>(obs.data()), {1, obs.size()}, torch::kDouble);
-      const PolicyAction a =
-          act(policy, policy.normalize(raw), prev, deterministic);
-      const torch::Tensor chosen = a.action.to(torch::kDouble).contiguous();
-      for (int i = 0; i < action.size(); ++i) {
-        action[i] = std::clamp(chosen.data_ptr<double>()[i], range.low[i],
-                               range.high[i]);
-      }
-      const EnvStep step = env.step(action);
-      total += step.reward;
-      ++length;
-      prev = a.option;
-      if (step.done()) break;
+    envs.push_back(std::make_unique<Env>(model, task, seed));
+    envs.back()->reset(derive_seed(seed, e));
+  }
+  const int obs_size = envs.front()->observation_size();
+  const int act_size = envs.front()->action_size();
+  EpisodeStats stats;
+  stats.returns.assign(episodes, 0.0);
+  stats.lengths.assign(episodes, 0);
+  std::vector<int> running(episodes);
+  std::iota(running.begin(), running.end(), 0);
+  torch::Tensor prev =
+      torch::full({episodes}, policy.initial_option(), torch::kLong);
+  while (!running.empty()) {
+    const int64_t rows = static_cast<int64_t>(running.size());
+    torch::Tensor raw = torch::empty({rows, obs_size}, torch::kDouble);
+    for (int64_t r = 0; r < rows; ++r) {
+      std::copy_n(envs[running[r]]->observation().data(), obs_size,
+                  raw.data_ptr<double>() + r * obs_size);
     }
-    stats.returns.push_back(total);
-    stats.lengths.push_back(length);
+    const PolicyAction a =
+        act(policy, policy.normalize(raw), prev, deterministic);
+    const torch::Tensor chosen = a.action.to(torch::kDouble).contiguous();
+    std::vector<int> still;
+    std::vector<int64_t> kept;
+    Eigen::VectorXd action(act_size);
+    for (int64_t r = 0; r < rows; ++r) {
+      for (int i = 0; i < act_size; ++i) {
+        action[i] = std::clamp(chosen.data_ptr<double>()[r * act_size + i],
+                               range.low[i], range.high[i]);
+      }
+      const int e = running[r];
+      const EnvStep step = envs[e]->step(action);
+      stats.returns[e] += step.reward;
+      ++stats.lengths[e];
+      if (!step.done()) {
+        still.push_back(e);
+        kept.push_back(r);
+      }
+    }
+    prev = a.option.index_select(0, torch::tensor(kept, torch::kLong));
+    running.swap(still);
   }
   return stats;
 }

@@ -207,4 +207,28 @@ PpoStats Ppo::update(const Rollout& rollout, const torch::Tensor& rewards,
   return stats;
 }
 
+void Ppo::save(torch::serialize::OutputArchive& archive) const {
+  for (const auto& [name, optimizer] :
+       {std::pair{"high", optimizers_->high.get()},
+        std::pair{"low", optimizers_->low.get()},
+        std::pair{"critic", optimizers_->critic.get()}}) {
+    if (!optimizer) continue;
+    torch::serialize::OutputArchive state;
+    optimizer->save(state);
+    archive.write(std::string("optimizer_") + name, state);
+  }
+}
+
+void Ppo::load(torch::serialize::InputArchive& archive) {
+  for (const auto& [name, optimizer] :
+       {std::pair{"high", optimizers_->high.get()},
+        std::pair{"low", optimizers_->low.get()},
+        std::pair{"critic", optimizers_->critic.get()}}) {
+    if (!optimizer) continue;
+    torch::serialize::InputArchive state;
+    archive.read(std::string("optimizer_") + name, state);
+    optimizer->load(state);
+  }
+}
+
 }  // namespace hairl

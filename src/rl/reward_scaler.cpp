@@ -49,4 +49,33 @@ torch::Tensor RewardScaler::scale(const torch::Tensor& rewards,
   return scaled.to(torch::kFloat);
 }
 
+void RewardScaler::save(torch::serialize::OutputArchive& archive) const {
+  // from_blob, not torch::tensor: that would round doubles to float.
+  std::vector<double> statistics = {mean_, var_, count_};
+  archive.write("reward_discounted",
+                torch::from_blob(const_cast<double*>(discounted_.data()),
+                                 {envs_}, torch::kDouble)
+                    .clone());
+  archive.write(
+      "reward_statistics",
+      torch::from_blob(statistics.data(), {3}, torch::kDouble).clone());
+}
+
+void RewardScaler::load(torch::serialize::InputArchive& archive) {
+  torch::Tensor discounted, statistics;
+  archive.read("reward_discounted", discounted);
+  archive.read("reward_statistics", statistics);
+  if (discounted.numel() != envs_ || statistics.numel() != 3) {
+    throw std::invalid_argument(
+        "reward scaler state is for another number of environments");
+  }
+  discounted = discounted.to(torch::kDouble).contiguous();
+  statistics = statistics.to(torch::kDouble).contiguous();
+  discounted_.assign(discounted.data_ptr<double>(),
+                     discounted.data_ptr<double>() + envs_);
+  mean_ = statistics.data_ptr<double>()[0];
+  var_ = statistics.data_ptr<double>()[1];
+  count_ = statistics.data_ptr<double>()[2];
+}
+
 }  // namespace hairl

@@ -1,5 +1,6 @@
 #include "hairl/sim/env.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -84,6 +85,46 @@ EnvStep Env::step(const Eigen::Ref<const Eigen::VectorXd>& action) {
   last_.terminated = outcome.terminated;
   last_.truncated = !outcome.terminated && step_ >= task_->horizon();
   return last_;
+}
+
+EnvState Env::state() const {
+  EnvState state;
+  state.rng = rng_.state();
+  const auto* buffer = static_cast<const unsigned char*>(data_->buffer);
+  state.data.assign(buffer, buffer + data_->nbuffer);
+  state.time = data_->time;
+  state.step = step_;
+  state.episode = episode_;
+  state.total_steps = total_steps_;
+  state.last = last_;
+  state.observation = observation_;
+  return state;
+}
+
+void Env::check_state(const EnvState& state) const {
+  if (state.data.size() != static_cast<size_t>(data_->nbuffer) ||
+      state.observation.size() != observation_.size()) {
+    throw std::invalid_argument(
+        "environment state does not fit this " + task_->name() + " model (" +
+        std::to_string(state.data.size()) + " bytes of data, " +
+        std::to_string(state.observation.size()) + " observations; expected " +
+        std::to_string(data_->nbuffer) + " and " +
+        std::to_string(observation_.size()) + ")");
+  }
+  Rng().set_state(state.rng);  // throws for a malformed stream
+}
+
+void Env::set_state(const EnvState& state) {
+  check_state(state);
+  rng_.set_state(state.rng);
+  std::copy(state.data.begin(), state.data.end(),
+            static_cast<unsigned char*>(data_->buffer));
+  data_->time = state.time;
+  step_ = state.step;
+  episode_ = state.episode;
+  total_steps_ = state.total_steps;
+  last_ = state.last;
+  observation_ = state.observation;
 }
 
 }  // namespace hairl

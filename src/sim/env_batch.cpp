@@ -55,4 +55,24 @@ const BatchStep& EnvBatch::step(const Eigen::Ref<const RowMatrix>& actions) {
   return last_;
 }
 
+std::vector<EnvState> EnvBatch::state() const {
+  std::vector<EnvState> states;
+  for (const auto& env : envs_) states.push_back(env->state());
+  return states;
+}
+
+void EnvBatch::set_state(const std::vector<EnvState>& states) {
+  if (states.size() != envs_.size()) {
+    throw std::invalid_argument(
+        "batch state has " + std::to_string(states.size()) +
+        " environments; expected " + std::to_string(envs_.size()));
+  }
+  // Every state is checked before any is applied: a bad one changes nothing.
+  for (int i = 0; i < size(); ++i) envs_[i]->check_state(states[i]);
+  for (int i = 0; i < size(); ++i) {
+    envs_[i]->set_state(states[i]);
+    observations_.row(i) = envs_[i]->observation();
+  }
+}
+
 }  // namespace hairl

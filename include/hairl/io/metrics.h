@@ -2,6 +2,7 @@
 // so that a run killed at any time leaves every finished row readable.
 #pragma once
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -12,7 +13,11 @@ class CsvLog {
  public:
   // Creates `path` with a header line, or appends to it when it exists with
   // the same header (a resumed run). Throws std::runtime_error otherwise.
-  CsvLog(const std::string& path, const std::vector<std::string>& columns);
+  // A run resumed from its checkpoint at iteration `resume_after` drops the
+  // rows written after it (their first column is above it): the resumed
+  // run writes them again.
+  CsvLog(const std::string& path, const std::vector<std::string>& columns,
+         int64_t resume_after = -1);
   void row(const std::vector<double>& values);
 
  private:

@@ -9,6 +9,11 @@
 #include "hairl/rl/rollout.h"
 #include "hairl/sim/env_batch.h"
 
+namespace torch::serialize {
+class InputArchive;
+class OutputArchive;
+}  // namespace torch::serialize
+
 namespace hairl {
 
 class Collector {
@@ -23,6 +28,13 @@ class Collector {
   // (the rollout keeps the sampled ones, whose log-probabilities PPO needs).
   Rollout collect(PolicyImpl& policy, int steps, bool update_normalizer,
                   bool clip_actions);
+
+  // Everything a resumed run needs to go on bit for bit: each environment's
+  // state, the previous options and the running episode returns. load()
+  // throws std::invalid_argument (changing nothing) for a state that does
+  // not fit.
+  void save(torch::serialize::OutputArchive& archive) const;
+  void load(torch::serialize::InputArchive& archive);
 
   int envs() const { return batch_.size(); }
   int observation_size() const { return batch_.observation_size(); }

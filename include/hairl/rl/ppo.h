@@ -13,6 +13,11 @@
 #include "hairl/nn/policy.h"
 #include "hairl/rl/rollout.h"
 
+namespace torch::serialize {
+class InputArchive;
+class OutputArchive;
+}  // namespace torch::serialize
+
 namespace hairl {
 
 struct PpoConfig {
@@ -86,6 +91,10 @@ class Ppo {
                   double progress);
 
   const PpoConfig& config() const { return config_; }
+
+  // The optimisers' states (moments and step counts), for resuming.
+  void save(torch::serialize::OutputArchive& archive) const;
+  void load(torch::serialize::InputArchive& archive);
 
  private:
   struct Optimizers;

@@ -7,6 +7,11 @@
 
 #include <vector>
 
+namespace torch::serialize {
+class InputArchive;
+class OutputArchive;
+}  // namespace torch::serialize
+
 namespace hairl {
 
 class RewardScaler {
@@ -16,6 +21,10 @@ class RewardScaler {
   // updates the statistics.
   torch::Tensor scale(const torch::Tensor& rewards,
                       const torch::Tensor& episode_end, int steps);
+
+  void save(torch::serialize::OutputArchive& archive) const;
+  // Throws std::invalid_argument for a state of another number of envs.
+  void load(torch::serialize::InputArchive& archive);
 
  private:
   int envs_;

@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "hairl/core/random.h"
 #include "hairl/sim/model.h"
@@ -16,6 +18,19 @@ struct EnvStep {
   bool terminated = false;  // the task ended the episode: no bootstrap
   bool truncated = false;   // the time limit ended it: bootstrap from here
   bool done() const { return terminated || truncated; }
+};
+
+// Everything that decides how an Env goes on, so that a checkpointed run
+// resumes bit for bit: the whole mjData buffer (warm starts and the
+// positions tasks read included), the random stream and the counters.
+struct EnvState {
+  std::string rng;
+  std::vector<unsigned char> data;  // mjData's buffer
+  double time = 0.0;
+  int step = 0;
+  uint64_t episode = 0, total_steps = 0;
+  EnvStep last;
+  Eigen::VectorXd observation;
 };
 
 class Env {
@@ -53,6 +68,13 @@ class Env {
   uint64_t total_steps() const { return total_steps_; }
   bool episode_done() const { return last_.done(); }
   const EnvStep& last_step() const { return last_; }
+
+  EnvState state() const;
+  // Throws std::invalid_argument when `state` is not from an Env of this
+  // model and task.
+  void check_state(const EnvState& state) const;
+  // check_state, then restores: a refused state leaves the Env as it was.
+  void set_state(const EnvState& state);
 
   const mjModel& model() const { return *model_; }
   const mjData& data() const { return *data_; }

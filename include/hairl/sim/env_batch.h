@@ -42,6 +42,11 @@ class EnvBatch {
   int action_size() const { return envs_.front()->action_size(); }
   const Env& env(int i) const { return *envs_[i]; }
 
+  std::vector<EnvState> state() const;
+  // Throws std::invalid_argument (changing nothing) unless `states` has one
+  // fitting state per environment.
+  void set_state(const std::vector<EnvState>& states);
+
  private:
   std::vector<std::unique_ptr<Env>> envs_;
   RowMatrix observations_;

@@ -1,0 +1,85 @@
+# Learning from demonstrations (trainer_node, launch/train.launch,
+# hairl_train): H-AIRL and the paper's comparison set. Defaults follow the
+# H-AIRL reference implementation (LucasCJYSDL/HierAIRL) where it is sound;
+# each deviation says why.
+task: hopper              # hopper | walker2d | ant
+# hairl        AIRL on (S, Z, Z', A) + directed information, SA policy
+# option_airl  AIRL on (S, Z, Z', A), no directed information
+# hgail        GAIL on (S, Z, Z', A) + directed information
+# option_gail  GAIL on (S, Z, Z', A), no directed information
+# gail, airl   flat policy, discriminator on (S, A)
+# bc, hbc      behaviour cloning, flat / hierarchical (EM with the E-step)
+# The algo decides policy.kind (option or flat).
+algo: hairl
+seed: 0                   # fixes the whole run (envs, networks, demo choice)
+iterations: 2000          # reference: 2000 (about 8.2 M env steps)
+demo_steps: 1000          # whole demo episodes, shuffled by seed, up to this many steps (0: all); paper: Hopper 1000, Walker 5000
+# E-step for unannotated demos (annotated ones skip it): viterbi, the MAP
+# option path under the current policy (the reference's default), or
+# posterior, samples from the GRU posterior (the paper's Algorithm 1).
+e_step: viterbi
+il_weight: 1.0            # alpha_2, the imitation reward's weight
+di_weight: 1.0e-4         # alpha_1, the posterior log-likelihood bonus (reference 1e-4)
+di_entropy: 1.0e-4        # high-level entropy bonus with directed information (reference 1e-4)
+# AIRL reward: d = D itself, in (0, 1) (what the reference's Hopper and
+# Walker code uses), or logit = log D - log(1 - D) = f - log pi (the paper's
+# form, computed in log space). On tasks that end when the robot falls,
+# logit is mostly negative and the policy learns to fall at once (measured on
+# Hopper: training episodes shrank from 16 to 6 steps in 30 iterations);
+# d's positive reward keeps it alive. Use logit on tasks without termination.
+airl_reward: d
+discriminator_every: 3    # iterations between discriminator updates (reference 3)
+discriminator_epochs: 10  # reference 10
+discriminator_minibatch: 256
+discriminator_lr: 1.0e-3  # Adam, reference 1e-3
+discriminator_weight_decay: 3.0e-5  # reference 3e-5
+gradient_penalty: 10.0    # zero-centred, on the expert samples' input gradient (reference 10)
+posterior_epochs: 1       # passes over each rollout's episodes (the GRU is serial in time: each costs ~0.2 s)
+posterior_lr: 1.0e-3
+bc_epochs: 10             # behaviour cloning: passes over the demos per iteration
+bc_minibatch: 256
+bc_lr: 1.0e-3
+eval_every: 5             # iterations between evaluations (reference 5)
+eval_episodes: 8          # deterministic episodes per evaluation (reference 8)
+checkpoint_every: 10      # iterations between resumable checkpoints
+threads: 1                # LibTorch threads; two runs share the 2 cores best at 1
+
+policy:                   # the SA hierarchical policy (nn/option_policy.h)
+  options: 4              # N
+  embedding: 40           # width of the option context matrix W_C
+  heads: 1
+  feed_forward: 50
+  dropout: 0.0            # the reference's 0.2 (left on everywhere) would blur PPO's ratios
+  actor_hidden: [64, 64]
+  critic_hidden: [64, 64]
+  activation: relu
+  log_std: state          # a state-dependent log-std head, as the paper's low level
+  log_std_min: -20.0
+  log_std_max: 0.0
+  mean_limit: 10.0
+
+ppo:
+  envs: 8                 # 8 x 512 = 4096 steps per iteration (reference 4096)
+  steps: 512
+  epochs: 10              # reference 10
+  minibatch: 256          # reference 256
+  gamma: 0.99
+  lambda: 0.95
+  clip: 0.2
+  lr_high: 3.0e-4         # separate Adam optimisers per level and the critic
+  lr_low: 3.0e-4          # (the reference re-creates one shared Adam every iteration)
+  lr_critic: 3.0e-4
+  lr_schedule: constant   # linear | constant
+  max_grad_norm: 0.5
+  value_clip: 0.0         # relative to the returns' spread; the reference's absolute 0.2 ignores the reward scale
+  normalize_observations: true  # running statistics, saved in checkpoints (the reference has none)
+  normalize_rewards: true # scale the learned reward by its running return std
+  clip_actions: true
+
+discriminator:
+  hidden: [256, 256]      # reference (256, 256); one trunk with an output per (Z, Z') pair
+  activation: relu
+
+posterior:
+  hidden: 64              # GRU, reference 2 layers of 64
+  layers: 2

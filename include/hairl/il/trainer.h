@@ -1,0 +1,175 @@
+// Learning a policy (and a reward) from demonstrations: H-AIRL and the
+// paper's comparison set, one code path configured by `algo`.
+//
+// One iteration: roll the policy out; every few iterations label the demos
+// with options (E-step, skipped for annotated demos) and train the
+// discriminator on demos against rollouts (M-step); reward the rollout with
+// the discriminator (AIRL: log D - log(1 - D); GAIL: -log(1 - D)) plus the
+// directed-information bonus of the posterior, trained on the rollout's own
+// options; two-level PPO. Behaviour cloning replaces all of that with
+// maximum likelihood on the (labelled) demos.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hairl/core/config.h"
+#include "hairl/il/demonstrations.h"
+#include "hairl/nn/discriminator.h"
+#include "hairl/nn/policy.h"
+#include "hairl/nn/posterior.h"
+#include "hairl/rl/evaluation.h"
+#include "hairl/rl/ppo.h"
+
+namespace hairl {
+
+// What an `algo` name means.
+struct Algorithm {
+  std::string name;
+  bool hierarchical = true;    // the option policy; else the flat one
+  std::string imitation;       // airl | gail | bc
+  bool directed_info = false;  // the posterior bonus and its training
+};
+// Throws std::invalid_argument listing the known names.
+Algorithm algorithm(const std::string& name);
+std::vector<std::string> algorithm_names();
+
+struct TrainerConfig {
+  std::string task = "hopper";
+  std::string algo = "hairl";
+  uint64_t seed = 0;
+  int iterations = 2000;
+  // Whole demo episodes, shuffled by seed, until this many steps (0: all).
+  uint64_t demo_steps = 1000;
+  std::string e_step = "viterbi";  // viterbi | posterior
+  double il_weight = 1.0;          // alpha_2: the imitation reward's weight
+  double di_weight = 1e-4;         // alpha_1: the posterior bonus's weight
+  double di_entropy = 1e-4;        // the high level's entropy bonus (with DI)
+  std::string airl_reward = "d";   // d | logit (see config/hairl.yaml)
+  int discriminator_every = 3;
+  int discriminator_epochs = 10;
+  int discriminator_minibatch = 256;
+  double discriminator_lr = 1e-3;
+  double discriminator_weight_decay = 3e-5;
+  double gradient_penalty = 10.0;
+  int posterior_epochs = 1;
+  double posterior_lr = 1e-3;
+  int bc_epochs = 10;
+  int bc_minibatch = 256;
+  double bc_lr = 1e-3;
+  int eval_every = 5;
+  int eval_episodes = 8;
+  int checkpoint_every = 10;
+  int threads = 1;
+  PolicyConfig policy;
+  PpoConfig ppo;
+  DiscriminatorConfig discriminator;
+  PosteriorConfig posterior;
+
+  template <class V>
+  void visit(V& v) {
+    v("task", task);
+    v("algo", algo);
+    v("seed", seed);
+    v("iterations", iterations);
+    v("demo_steps", demo_steps);
+    v("e_step", e_step);
+    v("il_weight", il_weight);
+    v("di_weight", di_weight);
+    v("di_entropy", di_entropy);
+    v("airl_reward", airl_reward);
+    v("discriminator_every", discriminator_every);
+    v("discriminator_epochs", discriminator_epochs);
+    v("discriminator_minibatch", discriminator_minibatch);
+    v("discriminator_lr", discriminator_lr);
+    v("discriminator_weight_decay", discriminator_weight_decay);
+    v("gradient_penalty", gradient_penalty);
+    v("posterior_epochs", posterior_epochs);
+    v("posterior_lr", posterior_lr);
+    v("bc_epochs", bc_epochs);
+    v("bc_minibatch", bc_minibatch);
+    v("bc_lr", bc_lr);
+    v("eval_every", eval_every);
+    v("eval_episodes", eval_episodes);
+    v("checkpoint_every", checkpoint_every);
+    v("threads", threads);
+  }
+  void validate() const;
+};
+
+// Reads the top-level keys and the policy, ppo, discriminator and posterior
+// sections; unknown keys and bad values are refused, naming them.
+TrainerConfig read_trainer_config(const Config& config);
+std::string trainer_config_to_yaml(const TrainerConfig& config);
+
+struct TrainProgress {
+  int iteration = 0, iterations = 0;
+  uint64_t env_steps = 0;
+  double seconds = 0, steps_per_second = 0;
+  double train_return = NAN;  // episodes finished in this iteration's rollout
+  bool evaluated = false;
+  double eval_return = NAN, eval_std = NAN, best_return = NAN;
+  double demo_return = NAN;  // the training demos' mean episode return
+  // The discriminator's last training epoch (NaN when it did not train).
+  double expert_accuracy = NAN, policy_accuracy = NAN;
+  double discriminator_loss = NAN, posterior_loss = NAN, bc_loss = NAN;
+  double imitation_reward = NAN;  // mean learned reward of the rollout
+  PpoStats ppo;
+  // Where the iteration's time went, seconds.
+  double time_rollout = 0, time_e_step = 0, time_discriminator = 0,
+         time_posterior = 0, time_ppo = 0, time_evaluation = 0;
+};
+
+// The files of a run folder.
+struct RunFiles {
+  explicit RunFiles(std::string folder);
+  std::string folder, state, policy, best, metrics, curve, config, result;
+};
+
+class Trainer {
+ public:
+  // A fresh run in `output_dir` (created; an existing run there is refused:
+  // resume it instead). Throws std::invalid_argument for demos that do not
+  // fit the task or a bad configuration.
+  Trainer(const TrainerConfig& config, const Demonstrations& demos,
+          const std::string& model_dir, const std::string& output_dir);
+  // Continues the run saved in `output_dir` from its last checkpoint.
+  // Throws CheckpointError for a missing or damaged state file.
+  static std::unique_ptr<Trainer> resume(const std::string& output_dir,
+                                         const std::string& model_dir);
+  ~Trainer();
+
+  bool done() const;
+  // One iteration; checkpoints when due and after the last iteration.
+  TrainProgress iterate();
+  // Writes the state (resumable), the current policy and the curve.
+  void checkpoint();
+
+  const TrainerConfig& config() const;
+  const RunFiles& files() const;
+  int iteration() const;
+  Policy policy() const;
+  // The current policy on fresh evaluation seeds (apart from training's).
+  EpisodeStats evaluate(int episodes, bool deterministic) const;
+  // The final report: evaluate(episodes, true), written to result.yaml
+  // with the run's figures.
+  EpisodeStats report(int episodes) const;
+  double demo_return() const;  // NaN when the demos have no rewards
+  double best_return() const;  // of the periodic evaluations
+
+ private:
+  struct State;
+  explicit Trainer(std::unique_ptr<State> state);
+  std::unique_ptr<State> s_;
+};
+
+// Trains until done or until `stop` is set (then checkpoints), calling
+// `progress` after every iteration.
+void run_training(Trainer& trainer, const std::atomic<bool>& stop,
+                  const std::function<void(const TrainProgress&)>& progress);
+
+}  // namespace hairl

@@ -1,0 +1,60 @@
+// The adversarial discriminator of AIRL and GAIL, on the extended space.
+//
+// f(S, Z, Z', A) is one MLP trunk on (S, A) with an output per (Z_prev, Z)
+// pair, (N+1) * N outputs (the reference has a whole MLP per pair: the
+// shared trunk costs one pass instead of (N+1) * N). A flat discriminator
+// f(S, A) has one output. What D is made of differs by kind, so it is given
+// as a logit:
+//   AIRL: D = exp f / (exp f + pi(Z', A | S, Z)), logit(D) = f - log pi;
+//   GAIL: D = sigmoid(f), logit(D) = f.
+// Everything downstream (loss, rewards) works on logit(D), in log space, so
+// that a policy density of e^40 or e^-40 stays finite.
+#pragma once
+
+#include <torch/nn/module.h>
+
+#include <string>
+#include <vector>
+
+#include "hairl/nn/mlp.h"
+
+namespace hairl {
+
+struct DiscriminatorConfig {
+  std::vector<int> hidden = {256, 256};
+  std::string activation = "relu";  // relu | tanh
+
+  template <class V>
+  void visit(V& v) {
+    v("hidden", hidden);
+    v("activation", activation);
+  }
+  void validate() const;
+};
+
+class DiscriminatorImpl : public torch::nn::Module {
+ public:
+  // `options` = N; 0 makes the flat f(S, A).
+  DiscriminatorImpl(int observation_size, int action_size, int options,
+                    const DiscriminatorConfig& config);
+
+  // f for each row; prev_option in 0..N (N: the episode's first step),
+  // option in 0..N-1; both ignored by a flat discriminator.
+  torch::Tensor forward(const torch::Tensor& normalized,
+                        const torch::Tensor& prev_option,
+                        const torch::Tensor& option,
+                        const torch::Tensor& action);
+
+  int options() const { return options_; }
+
+ private:
+  int options_;
+  Mlp network_{nullptr};
+};
+TORCH_MODULE(Discriminator);
+
+// log D and log(1 - D) from logit(D), finite for every finite logit.
+torch::Tensor log_d(const torch::Tensor& logit);
+torch::Tensor log_one_minus_d(const torch::Tensor& logit);
+
+}  // namespace hairl

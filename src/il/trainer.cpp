@@ -1,0 +1,792 @@
+#include "hairl/il/trainer.h"
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+#include "hairl/core/random.h"
+#include "hairl/il/estep.h"
+#include "hairl/io/checked_file.h"
+#include "hairl/io/checkpoint.h"
+#include "hairl/io/learning_curve.h"
+#include "hairl/io/metrics.h"
+#include "hairl/rl/collector.h"
+#include "hairl/rl/reward_scaler.h"
+#include "hairl/rl/segments.h"
+
+namespace hairl {
+
+namespace {
+constexpr const char* kStateKind = "trainer";
+constexpr uint32_t kStateVersion = 1;
+// Random streams of a run seeded s: derive_seed(s, stream).
+constexpr uint64_t kEnvStream = 1;
+constexpr uint64_t kDemoStream = 2;
+constexpr uint64_t kSelectionSeedStream = 1000;  // periodic evaluation
+constexpr uint64_t kReportSeedStream = 2000;     // evaluate() on request
+
+const std::vector<Algorithm>& algorithms() {
+  static const std::vector<Algorithm> known = {
+      {"hairl", true, "airl", true},  {"option_airl", true, "airl", false},
+      {"hgail", true, "gail", true},  {"option_gail", true, "gail", false},
+      {"gail", false, "gail", false}, {"airl", false, "airl", false},
+      {"bc", false, "bc", false},     {"hbc", true, "bc", false}};
+  return known;
+}
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument("trainer config: " + message);
+}
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+const std::vector<std::string> kColumns = {
+    "iteration",        "env_steps",          "seconds",
+    "steps_per_second", "train_return",       "eval_return",
+    "eval_std",         "demo_return",        "expert_accuracy",
+    "policy_accuracy",  "discriminator_loss", "posterior_loss",
+    "bc_loss",          "imitation_reward",   "loss_high",
+    "loss_low",         "loss_value",         "entropy_high",
+    "entropy_low",      "approx_kl",          "time_rollout",
+    "time_e_step",      "time_discriminator", "time_posterior",
+    "time_ppo",         "time_evaluation"};
+}  // namespace
+
+Algorithm algorithm(const std::string& name) {
+  for (const Algorithm& a : algorithms()) {
+    if (a.name == name) return a;
+  }
+  std::string names;
+  for (const std::string& n : algorithm_names()) {
+    names += (names.empty() ? "" : ", ") + n;
+  }
+  throw std::invalid_argument("unknown algo '" + name + "'; expected one of " +
+                              names);
+}
+
+std::vector<std::string> algorithm_names() {
+  std::vector<std::string> names;
+  for (const Algorithm& a : algorithms()) names.push_back(a.name);
+  return names;
+}
+
+void TrainerConfig::validate() const {
+  algorithm(algo);  // throws for an unknown name
+  make_task(task);  // throws for an unknown task
+  require(iterations >= 1, "iterations must be positive");
+  require(e_step == "viterbi" || e_step == "posterior",
+          "e_step is '" + e_step + "'; expected 'viterbi' or 'posterior'");
+  require(airl_reward == "logit" || airl_reward == "d",
+          "airl_reward is '" + airl_reward + "'; expected 'logit' or 'd'");
+  require(il_weight >= 0 && di_weight >= 0 && di_entropy >= 0,
+          "il_weight, di_weight and di_entropy must be >= 0");
+  require(discriminator_every >= 1 && discriminator_epochs >= 1 &&
+              discriminator_minibatch >= 1,
+          "discriminator_every, _epochs and _minibatch must be positive");
+  require(discriminator_lr > 0 && posterior_lr > 0 && bc_lr > 0,
+          "learning rates must be positive");
+  require(discriminator_weight_decay >= 0 && gradient_penalty >= 0,
+          "discriminator_weight_decay and gradient_penalty must be >= 0");
+  require(posterior_epochs >= 1 && bc_epochs >= 1 && bc_minibatch >= 1,
+          "posterior_epochs, bc_epochs and bc_minibatch must be positive");
+  require(eval_every >= 1 && eval_episodes >= 1 && checkpoint_every >= 1 &&
+              threads >= 1,
+          "eval_every, eval_episodes, checkpoint_every and threads must be "
+          "positive");
+}
+
+TrainerConfig read_trainer_config(const Config& config) {
+  TrainerConfig trainer;
+  std::vector<std::string> known = {"policy", "ppo", "discriminator",
+                                    "posterior"};
+  detail::KeyCollector keys;
+  trainer.visit(keys);
+  known.insert(known.end(), keys.keys.begin(), keys.keys.end());
+  config.check_keys(known);
+  detail::ConfigReader reader{config};
+  trainer.visit(reader);
+  trainer.validate();
+  read_config(config.section("policy"), trainer.policy);
+  read_config(config.section("ppo"), trainer.ppo);
+  read_config(config.section("discriminator"), trainer.discriminator);
+  read_config(config.section("posterior"), trainer.posterior);
+  return trainer;
+}
+
+std::string trainer_config_to_yaml(const TrainerConfig& config) {
+  std::string yaml = config_to_yaml(config);
+  auto section = [&yaml](const char* name, const std::string& body) {
+    yaml += std::string(name) + ":\n";
+    std::istringstream lines(body);
+    for (std::string line; std::getline(lines, line);) {
+      yaml += "  " + line + "\n";
+    }
+  };
+  section("policy", config_to_yaml(config.policy));
+  section("ppo", config_to_yaml(config.ppo));
+  section("discriminator", config_to_yaml(config.discriminator));
+  section("posterior", config_to_yaml(config.posterior));
+  return yaml;
+}
+
+RunFiles::RunFiles(std::string dir)
+    : folder(std::move(dir)),
+      state(folder + "/state.pt"),
+      policy(folder + "/policy.pt"),
+      best(folder + "/best.pt"),
+      metrics(folder + "/metrics.csv"),
+      curve(folder + "/curve.png"),
+      config(folder + "/config.yaml"),
+      result(folder + "/result.yaml") {}
+
+struct Trainer::State {
+  TrainerConfig config;
+  Algorithm algo;
+  RunFiles files{""};
+  std::string model_dir;
+  std::shared_ptr<const Task> task;
+  ModelPtr model;
+  std::unique_ptr<Collector> collector;
+  Policy policy;
+  std::unique_ptr<Ppo> ppo;
+  std::unique_ptr<RewardScaler> scaler;
+  Discriminator discriminator{nullptr};
+  std::unique_ptr<torch::optim::Adam> discriminator_optimizer;
+  Posterior posterior{nullptr};
+  std::unique_ptr<torch::optim::Adam> posterior_optimizer;
+  std::unique_ptr<torch::optim::Adam> bc_optimizer;
+  std::unique_ptr<CsvLog> log;
+
+  // The training demos: raw observations and actions, episode after
+  // episode, with the demonstrator's option labels when annotated.
+  torch::Tensor demo_observations, demo_actions, demo_labels;
+  Segments demo_segments;
+  double demo_return = NAN;
+
+  int iteration = 0;
+  uint64_t env_steps = 0;
+  double seconds = 0;  // over every session of the run
+  double best_return = -INFINITY;
+
+  bool trains_posterior() const {
+    return algo.hierarchical &&
+           (algo.directed_info || config.e_step == "posterior");
+  }
+  int options() const { return policy->num_options(); }
+
+  void build();
+  torch::Tensor demo_options(const torch::Tensor& normalized, TrainProgress& p);
+  void train_discriminator(const Rollout& rollout,
+                           const torch::Tensor& demo_normalized,
+                           const torch::Tensor& labels, TrainProgress& p);
+  torch::Tensor imitation_rewards(const Rollout& rollout);
+  torch::Tensor train_posterior(const Rollout& rollout, TrainProgress& p);
+  void behaviour_cloning(TrainProgress& p);
+  void save_state() const;
+  void load_state(torch::serialize::InputArchive& archive);
+};
+
+// Everything but the demos and the step counters, from the configuration.
+void Trainer::State::build() {
+  algo = algorithm(config.algo);
+  config.policy.kind = algo.hierarchical ? "option" : "flat";
+  torch::set_num_threads(config.threads);
+  torch::manual_seed(config.seed);
+  task = make_task(config.task);
+  model = load_model(model_dir + "/" + task->model_file());
+  collector = std::make_unique<Collector>(model, task, config.ppo.envs,
+                                          derive_seed(config.seed, kEnvStream));
+  policy = make_policy(collector->observation_size(), collector->action_size(),
+                       config.policy);
+  policy->eval();
+  PpoConfig ppo_config = config.ppo;
+  if (algo.directed_info) ppo_config.entropy_high += config.di_entropy;
+  ppo = std::make_unique<Ppo>(policy, ppo_config);
+  scaler = std::make_unique<RewardScaler>(config.ppo.envs, config.ppo.gamma);
+  if (algo.imitation == "bc") {
+    std::vector<torch::Tensor> params = policy->high_level_parameters();
+    for (const auto& t : policy->low_level_parameters()) params.push_back(t);
+    bc_optimizer = std::make_unique<torch::optim::Adam>(
+        params, torch::optim::AdamOptions(config.bc_lr));
+  } else {
+    discriminator =
+        Discriminator(collector->observation_size(), collector->action_size(),
+                      algo.hierarchical ? options() : 0, config.discriminator);
+    discriminator->eval();
+    discriminator_optimizer = std::make_unique<torch::optim::Adam>(
+        discriminator->parameters(),
+        torch::optim::AdamOptions(config.discriminator_lr)
+            .weight_decay(config.discriminator_weight_decay));
+  }
+  if (trains_posterior()) {
+    posterior =
+        Posterior(collector->observation_size(), options(), config.posterior);
+    posterior_optimizer = std::make_unique<torch::optim::Adam>(
+        posterior->parameters(),
+        torch::optim::AdamOptions(config.posterior_lr));
+  }
+}
+
+Trainer::Trainer(std::unique_ptr<State> state) : s_(std::move(state)) {}
+Trainer::~Trainer() = default;
+
+Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
+                 const std::string& model_dir, const std::string& output_dir)
+    : s_(std::make_unique<State>()) {
+  config.validate();
+  State& s = *s_;
+  s.config = config;
+  s.model_dir = model_dir;
+  s.files = RunFiles(output_dir);
+  if (std::filesystem::exists(s.files.state)) {
+    throw std::invalid_argument("'" + output_dir +
+                                "' already holds a run (state.pt): resume it "
+                                "or choose another output folder");
+  }
+  s.build();
+  if (demos.episodes.empty()) {
+    throw std::invalid_argument(
+        "no demonstrations: at least one episode is "
+        "needed");
+  }
+  if (demos.task != config.task ||
+      demos.observation_size != s.collector->observation_size() ||
+      demos.action_size != s.collector->action_size()) {
+    throw std::invalid_argument(
+        "the demonstrations are of " + demos.task + " (" +
+        std::to_string(demos.observation_size) + " observations, " +
+        std::to_string(demos.action_size) + " actions); the run trains " +
+        config.task + " (" + std::to_string(s.collector->observation_size()) +
+        ", " + std::to_string(s.collector->action_size()) + ")");
+  }
+  // Whole episodes in a seeded order until demo_steps steps.
+  std::vector<size_t> order(demos.episodes.size());
+  std::iota(order.begin(), order.end(), 0);
+  Rng rng(derive_seed(config.seed, kDemoStream));
+  for (size_t i = order.size(); i > 1; --i) {
+    std::swap(order[i - 1], order[rng.next_u64() % i]);
+  }
+  std::vector<const DemoEpisode*> chosen;
+  int64_t steps = 0;
+  for (size_t i : order) {
+    if (config.demo_steps > 0 &&
+        static_cast<uint64_t>(steps) >= config.demo_steps) {
+      break;
+    }
+    chosen.push_back(&demos.episodes[i]);
+    steps += demos.episodes[i].length();
+  }
+  const bool annotated = s.algo.hierarchical && demos.annotated();
+  s.demo_observations = torch::empty({steps, demos.observation_size});
+  s.demo_actions = torch::empty({steps, demos.action_size});
+  if (annotated) s.demo_labels = torch::empty({steps}, torch::kLong);
+  double total_return = 0;
+  bool has_rewards = true;
+  int64_t row = 0;
+  for (const DemoEpisode* e : chosen) {
+    const int64_t length = e->length();
+    s.demo_segments.starts.push_back(row);
+    s.demo_segments.lengths.push_back(length);
+    s.demo_observations.narrow(0, row, length)
+        .copy_(torch::from_blob(const_cast<double*>(e->observations.data()),
+                                {length, demos.observation_size},
+                                torch::kDouble));
+    s.demo_actions.narrow(0, row, length)
+        .copy_(torch::from_blob(const_cast<double*>(e->actions.data()),
+                                {length, demos.action_size}, torch::kDouble));
+    if (annotated) {
+      for (int64_t t = 0; t < length; ++t) {
+        if (e->options[t] < 0 || e->options[t] >= s.options()) {
+          throw std::invalid_argument(
+              e->source + " has option label " + std::to_string(e->options[t]) +
+              " at step " + std::to_string(t) + "; the policy has options 0.." +
+              std::to_string(s.options() - 1));
+        }
+        s.demo_labels[row + t] = e->options[t];
+      }
+    }
+    has_rewards &= e->rewards.size() == length;
+    total_return += e->total_reward();
+    row += length;
+  }
+  if (has_rewards) s.demo_return = total_return / chosen.size();
+  if (!s.demo_observations.isfinite().all().item<bool>() ||
+      !s.demo_actions.isfinite().all().item<bool>()) {
+    throw std::invalid_argument(
+        "the demonstrations hold a non-finite observation or action");
+  }
+  // Behaviour cloning never rolls out: the demos give the statistics.
+  if (s.algo.imitation == "bc")
+    s.policy->update_normalizer(s.demo_observations);
+
+  std::filesystem::create_directories(output_dir);
+  std::filesystem::remove(s.files.metrics);  // a fresh run's own log
+  s.log = std::make_unique<CsvLog>(s.files.metrics, kColumns);
+  write_atomically(s.files.config, [&](const std::string& path) {
+    std::ofstream(path) << trainer_config_to_yaml(s.config);
+  });
+}
+
+std::unique_ptr<Trainer> Trainer::resume(const std::string& output_dir,
+                                         const std::string& model_dir) {
+  auto s = std::make_unique<State>();
+  s->files = RunFiles(output_dir);
+  s->model_dir = model_dir;
+  const std::string payload =
+      read_checked_file(s->files.state, kStateKind, kStateVersion);
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(payload.data(), payload.size());
+    c10::IValue config;
+    archive.read("config", config);
+    s->config = read_trainer_config(
+        Config::from_string(config.toStringRef(), s->files.state + ": config"));
+    s->build();
+    s->load_state(archive);
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    throw CheckpointError(
+        "trainer state '" + s->files.state +
+        "' cannot be resumed: " + what.substr(0, what.find('\n')));
+  }
+  s->log = std::make_unique<CsvLog>(s->files.metrics, kColumns, s->iteration);
+  return std::unique_ptr<Trainer>(new Trainer(std::move(s)));
+}
+
+bool Trainer::done() const { return s_->iteration >= s_->config.iterations; }
+const TrainerConfig& Trainer::config() const { return s_->config; }
+const RunFiles& Trainer::files() const { return s_->files; }
+int Trainer::iteration() const { return s_->iteration; }
+Policy Trainer::policy() const { return s_->policy; }
+
+EpisodeStats Trainer::evaluate(int episodes, bool deterministic) const {
+  return evaluate_policy(*s_->policy, s_->model, s_->task, episodes,
+                         derive_seed(s_->config.seed, kReportSeedStream),
+                         deterministic);
+}
+
+EpisodeStats Trainer::report(int episodes) const {
+  const EpisodeStats stats = evaluate(episodes, true);
+  const State& s = *s_;
+  write_atomically(s.files.result, [&](const std::string& path) {
+    std::ofstream out(path);
+    out.precision(10);
+    out << "task: " << s.config.task << "\nalgo: " << s.config.algo
+        << "\nseed: " << s.config.seed << "\niterations: " << s.iteration
+        << "\nenv_steps: " << s.env_steps << "\nseconds: " << s.seconds
+        << "\ndemo_steps: " << s.demo_observations.size(0)
+        << "\ndemo_return: " << s.demo_return
+        << "\nbest_eval_return: " << s.best_return
+        << "\nfinal_episodes: " << stats.returns.size()
+        << "\nfinal_mean: " << stats.mean() << "\nfinal_std: " << stats.std()
+        << "\nfinal_min: " << stats.min() << "\nfinal_max: " << stats.max()
+        << "\npolicy: " << s.files.policy << "\n";
+  });
+  return stats;
+}
+
+double Trainer::demo_return() const { return s_->demo_return; }
+double Trainer::best_return() const { return s_->best_return; }
+
+torch::Tensor Trainer::State::demo_options(const torch::Tensor& normalized,
+                                           TrainProgress& p) {
+  if (!algo.hierarchical) {
+    return torch::zeros({normalized.size(0)}, torch::kLong);
+  }
+  if (demo_labels.defined()) return demo_labels;  // annotated: no E-step
+  const auto start = Clock::now();
+  torch::Tensor labels =
+      config.e_step == "viterbi"
+          ? viterbi_options(*policy, normalized, demo_actions, demo_segments)
+          : posterior->sample(normalized, demo_segments);
+  p.time_e_step += since(start);
+  return labels;
+}
+
+void Trainer::State::train_discriminator(const Rollout& rollout,
+                                         const torch::Tensor& demo_normalized,
+                                         const torch::Tensor& labels,
+                                         TrainProgress& p) {
+  const bool airl = algo.imitation == "airl";
+  const torch::Tensor demo_prev =
+      previous_options(labels, demo_segments, policy->initial_option());
+  // log pi of each sample under the current policy (AIRL's D needs it).
+  torch::Tensor demo_log_pi, policy_log_pi;
+  if (airl) {
+    torch::NoGradGuard no_grad;
+    const PolicyEvaluation ev = hairl::evaluate(
+        *policy, demo_normalized, demo_prev, labels, demo_actions);
+    demo_log_pi = ev.log_prob_high + ev.log_prob_low;
+    policy_log_pi = rollout.log_prob_high + rollout.log_prob_low;
+  }
+  const int64_t policy_rows = rollout.observations.size(0);
+  const int64_t demo_rows = demo_normalized.size(0);
+  const int64_t batch = config.discriminator_minibatch;
+  discriminator->train();
+  double loss_sum = 0, expert_right = 0, policy_right = 0, counted = 0;
+  int batches = 0;
+  for (int epoch = 0; epoch < config.discriminator_epochs; ++epoch) {
+    const bool last = epoch + 1 == config.discriminator_epochs;
+    const torch::Tensor policy_order =
+        torch::randperm(policy_rows, torch::kLong);
+    torch::Tensor demo_order = torch::randperm(demo_rows, torch::kLong);
+    int64_t demo_next = 0;
+    for (int64_t start = 0; start < policy_rows; start += batch) {
+      const int64_t size = std::min(batch, policy_rows - start);
+      const torch::Tensor pi = policy_order.narrow(0, start, size);
+      // Expert rows cycle through their own shuffled order.
+      std::vector<torch::Tensor> parts;
+      for (int64_t need = size; need > 0;) {
+        if (demo_next == demo_rows) {
+          demo_order = torch::randperm(demo_rows, torch::kLong);
+          demo_next = 0;
+        }
+        const int64_t take = std::min(need, demo_rows - demo_next);
+        parts.push_back(demo_order.narrow(0, demo_next, take));
+        demo_next += take;
+        need -= take;
+      }
+      const torch::Tensor ei = torch::cat(parts);
+      torch::Tensor expert_obs = demo_normalized.index_select(0, ei);
+      torch::Tensor expert_act = demo_actions.index_select(0, ei);
+      const bool penalise = config.gradient_penalty > 0;
+      if (penalise) {
+        expert_obs.requires_grad_(true);
+        expert_act.requires_grad_(true);
+      }
+      const torch::Tensor expert_f =
+          discriminator->forward(expert_obs, demo_prev.index_select(0, ei),
+                                 labels.index_select(0, ei), expert_act);
+      const torch::Tensor policy_f =
+          discriminator->forward(rollout.observations.index_select(0, pi),
+                                 rollout.prev_options.index_select(0, pi),
+                                 rollout.options.index_select(0, pi),
+                                 rollout.actions.index_select(0, pi));
+      torch::Tensor expert_logit = expert_f, policy_logit = policy_f;
+      if (airl) {
+        expert_logit = expert_f - demo_log_pi.index_select(0, ei);
+        policy_logit = policy_f - policy_log_pi.index_select(0, pi);
+      }
+      torch::Tensor loss =
+          -log_d(expert_logit).mean() - log_one_minus_d(policy_logit).mean();
+      if (penalise) {
+        // Zero-centred penalty on the expert samples' input gradient.
+        const auto grads = torch::autograd::grad(
+            {expert_f.sum()}, {expert_obs, expert_act}, {}, true, true);
+        loss = loss +
+               config.gradient_penalty *
+                   (grads[0].pow(2).sum(-1) + grads[1].pow(2).sum(-1)).mean();
+      }
+      discriminator_optimizer->zero_grad();
+      loss.backward();
+      discriminator_optimizer->step();
+      if (last) {
+        torch::NoGradGuard no_grad;
+        loss_sum += loss.item<double>();
+        ++batches;
+        expert_right += (expert_logit > 0).sum().item<double>();
+        policy_right += (policy_logit < 0).sum().item<double>();
+        counted += size;
+      }
+    }
+  }
+  discriminator->eval();
+  p.discriminator_loss = loss_sum / std::max(1, batches);
+  p.expert_accuracy = expert_right / counted;
+  p.policy_accuracy = policy_right / counted;
+}
+
+torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor f =
+      discriminator->forward(rollout.observations, rollout.prev_options,
+                             rollout.options, rollout.actions);
+  if (algo.imitation == "gail") return -log_one_minus_d(f);
+  // logit(D) = f - log pi = log D - log(1 - D), the paper's AIRL reward.
+  const torch::Tensor logit =
+      f - (rollout.log_prob_high + rollout.log_prob_low);
+  return config.airl_reward == "logit" ? logit : torch::sigmoid(logit);
+}
+
+torch::Tensor Trainer::State::train_posterior(const Rollout& rollout,
+                                              TrainProgress& p) {
+  const auto start = Clock::now();
+  const Segments segments = rollout_segments(
+      rollout.prev_options, rollout.steps, rollout.envs, options());
+  // The bonus is the posterior's view before this iteration's update (its
+  // first pass), so the reward does not chase the step just taken.
+  torch::Tensor bonus;
+  for (int epoch = 0; epoch < config.posterior_epochs; ++epoch) {
+    const torch::Tensor log_p = posterior->log_probs(
+        rollout.observations, rollout.prev_options, segments);
+    if (epoch == 0) {
+      bonus =
+          log_p.detach().gather(-1, rollout.options.unsqueeze(-1)).squeeze(-1);
+    }
+    const torch::Tensor loss = torch::nll_loss(log_p, rollout.options);
+    posterior_optimizer->zero_grad();
+    loss.backward();
+    posterior_optimizer->step();
+    p.posterior_loss = loss.item<double>();
+  }
+  p.time_posterior += since(start);
+  return bonus;
+}
+
+void Trainer::State::behaviour_cloning(TrainProgress& p) {
+  const torch::Tensor normalized = policy->normalize(demo_observations);
+  const torch::Tensor labels = demo_options(normalized, p);
+  const torch::Tensor prev =
+      previous_options(labels, demo_segments, policy->initial_option());
+  const auto start = Clock::now();
+  const int64_t rows = normalized.size(0);
+  policy->train();
+  double loss_sum = 0;
+  int batches = 0;
+  for (int epoch = 0; epoch < config.bc_epochs; ++epoch) {
+    const torch::Tensor order = torch::randperm(rows, torch::kLong);
+    for (int64_t first = 0; first < rows; first += config.bc_minibatch) {
+      const torch::Tensor idx = order.narrow(
+          0, first, std::min<int64_t>(config.bc_minibatch, rows - first));
+      const PolicyEvaluation ev = hairl::evaluate(
+          *policy, normalized.index_select(0, idx), prev.index_select(0, idx),
+          labels.index_select(0, idx), demo_actions.index_select(0, idx));
+      const torch::Tensor loss = -(ev.log_prob_high + ev.log_prob_low).mean();
+      bc_optimizer->zero_grad();
+      loss.backward();
+      bc_optimizer->step();
+      if (epoch + 1 == config.bc_epochs) {
+        loss_sum += loss.item<double>();
+        ++batches;
+      }
+    }
+  }
+  policy->eval();
+  p.bc_loss = loss_sum / std::max(1, batches);
+  p.time_ppo += since(start);
+}
+
+TrainProgress Trainer::iterate() {
+  State& s = *s_;
+  if (done()) throw std::logic_error("the run has finished its iterations");
+  const auto start = Clock::now();
+  TrainProgress p;
+  p.iterations = s.config.iterations;
+  p.demo_return = s.demo_return;
+  const double progress =
+      static_cast<double>(s.iteration) / s.config.iterations;
+  const PpoConfig& ppo = s.config.ppo;
+  if (s.algo.imitation == "bc") {
+    s.behaviour_cloning(p);
+  } else {
+    auto phase = Clock::now();
+    const Rollout rollout = s.collector->collect(
+        *s.policy, ppo.steps, ppo.normalize_observations, ppo.clip_actions);
+    p.time_rollout = since(phase);
+    s.env_steps += static_cast<uint64_t>(rollout.steps) * rollout.envs;
+    if (!rollout.episode_returns.empty()) {
+      p.train_return = std::accumulate(rollout.episode_returns.begin(),
+                                       rollout.episode_returns.end(), 0.0) /
+                       rollout.episode_returns.size();
+    }
+    if (s.iteration % s.config.discriminator_every == 0) {
+      const torch::Tensor normalized = s.policy->normalize(s.demo_observations);
+      const torch::Tensor labels = s.demo_options(normalized, p);
+      phase = Clock::now();
+      s.train_discriminator(rollout, normalized, labels, p);
+      p.time_discriminator = since(phase);
+    }
+    torch::Tensor rewards = s.config.il_weight * s.imitation_rewards(rollout);
+    p.imitation_reward = rewards.mean().item<double>();
+    if (s.trains_posterior()) {
+      const torch::Tensor bonus = s.train_posterior(rollout, p);
+      if (s.algo.directed_info) rewards = rewards + s.config.di_weight * bonus;
+    }
+    phase = Clock::now();
+    if (ppo.normalize_rewards) {
+      rewards = s.scaler->scale(
+          rewards, rollout.terminated.logical_or(rollout.truncated),
+          rollout.steps);
+    }
+    p.ppo = s.ppo->update(rollout, rewards, progress);
+    p.time_ppo = since(phase);
+  }
+  ++s.iteration;
+  p.iteration = s.iteration;
+  p.env_steps = s.env_steps;
+  if (s.iteration % s.config.eval_every == 0 || done()) {
+    const auto phase = Clock::now();
+    const EpisodeStats eval =
+        evaluate_policy(*s.policy, s.model, s.task, s.config.eval_episodes,
+                        derive_seed(s.config.seed, kSelectionSeedStream), true);
+    p.time_evaluation = since(phase);
+    p.evaluated = true;
+    p.eval_return = eval.mean();
+    p.eval_std = eval.std();
+    if (p.eval_return > s.best_return) {
+      s.best_return = p.eval_return;
+      save_policy(s.files.best, s.config.task, *s.policy, s.env_steps);
+    }
+  }
+  p.best_return = s.best_return;
+  s.seconds += since(start);
+  p.seconds = s.seconds;
+  p.steps_per_second = s.env_steps / std::max(1e-9, s.seconds);
+  s.log->row({double(p.iteration), double(p.env_steps),  p.seconds,
+              p.steps_per_second,  p.train_return,       p.eval_return,
+              p.eval_std,          p.demo_return,        p.expert_accuracy,
+              p.policy_accuracy,   p.discriminator_loss, p.posterior_loss,
+              p.bc_loss,           p.imitation_reward,   p.ppo.loss_high,
+              p.ppo.loss_low,      p.ppo.loss_value,     p.ppo.entropy_high,
+              p.ppo.entropy_low,   p.ppo.approx_kl,      p.time_rollout,
+              p.time_e_step,       p.time_discriminator, p.time_posterior,
+              p.time_ppo,          p.time_evaluation});
+  if (s.iteration % s.config.checkpoint_every == 0 || done()) checkpoint();
+  return p;
+}
+
+void Trainer::checkpoint() {
+  State& s = *s_;
+  s.save_state();
+  save_policy(s.files.policy, s.config.task, *s.policy, s.env_steps);
+  std::string error;
+  plot_learning_curve(s.files.metrics, s.files.curve,
+                      s.config.algo + " on " + s.config.task + ", seed " +
+                          std::to_string(s.config.seed),
+                      s.demo_return, &error);
+}
+
+void Trainer::State::save_state() const {
+  torch::serialize::OutputArchive archive;
+  archive.write("config", c10::IValue(trainer_config_to_yaml(config)));
+  archive.write("counters", torch::tensor({static_cast<int64_t>(iteration),
+                                           static_cast<int64_t>(env_steps)}));
+  // from_blob, not torch::tensor: that would round doubles to float.
+  double figures[] = {seconds, best_return, demo_return};
+  archive.write("figures",
+                torch::from_blob(figures, {3}, torch::kDouble).clone());
+  archive.write("torch_rng", at::detail::getDefaultCPUGenerator().get_state());
+  torch::serialize::OutputArchive nets;
+  policy->save(nets);
+  archive.write("policy", nets);
+  torch::serialize::OutputArchive optimizers;
+  ppo->save(optimizers);
+  archive.write("ppo", optimizers);
+  torch::serialize::OutputArchive collector_state;
+  collector->save(collector_state);
+  archive.write("collector", collector_state);
+  torch::serialize::OutputArchive scaler_state;
+  scaler->save(scaler_state);
+  archive.write("reward_scaler", scaler_state);
+  auto save_module = [&archive](const char* name,
+                                const torch::nn::Module& module,
+                                const torch::optim::Optimizer* optimizer) {
+    torch::serialize::OutputArchive m, o;
+    module.save(m);
+    archive.write(name, m);
+    optimizer->save(o);
+    archive.write(std::string(name) + "_optimizer", o);
+  };
+  if (discriminator) {
+    save_module("discriminator", *discriminator, discriminator_optimizer.get());
+  }
+  if (posterior)
+    save_module("posterior", *posterior, posterior_optimizer.get());
+  if (bc_optimizer) {
+    torch::serialize::OutputArchive o;
+    bc_optimizer->save(o);
+    archive.write("bc_optimizer", o);
+  }
+  archive.write("demo_observations", demo_observations);
+  archive.write("demo_actions", demo_actions);
+  archive.write("demo_labels", demo_labels.defined()
+                                   ? demo_labels
+                                   : torch::empty({0}, torch::kLong));
+  archive.write("demo_starts", torch::tensor(demo_segments.starts));
+  archive.write("demo_lengths", torch::tensor(demo_segments.lengths));
+  std::ostringstream payload;
+  archive.save_to(payload);
+  write_checked_file(files.state, kStateKind, kStateVersion, payload.str());
+}
+
+void Trainer::State::load_state(torch::serialize::InputArchive& archive) {
+  torch::Tensor counters, figures, rng;
+  archive.read("counters", counters);
+  archive.read("figures", figures);
+  archive.read("torch_rng", rng);
+  iteration = static_cast<int>(counters[0].item<int64_t>());
+  env_steps = static_cast<uint64_t>(counters[1].item<int64_t>());
+  seconds = figures[0].item<double>();
+  best_return = figures[1].item<double>();
+  demo_return = figures[2].item<double>();
+  torch::serialize::InputArchive nets;
+  archive.read("policy", nets);
+  policy->load(nets);
+  policy->eval();
+  torch::serialize::InputArchive optimizers;
+  archive.read("ppo", optimizers);
+  ppo->load(optimizers);
+  torch::serialize::InputArchive collector_state;
+  archive.read("collector", collector_state);
+  collector->load(collector_state);
+  torch::serialize::InputArchive scaler_state;
+  archive.read("reward_scaler", scaler_state);
+  scaler->load(scaler_state);
+  auto load_module = [&archive](const char* name, torch::nn::Module& module,
+                                torch::optim::Optimizer* optimizer) {
+    torch::serialize::InputArchive m, o;
+    archive.read(name, m);
+    module.load(m);
+    archive.read(std::string(name) + "_optimizer", o);
+    optimizer->load(o);
+  };
+  if (discriminator) {
+    load_module("discriminator", *discriminator, discriminator_optimizer.get());
+    discriminator->eval();
+  }
+  if (posterior)
+    load_module("posterior", *posterior, posterior_optimizer.get());
+  if (bc_optimizer) {
+    torch::serialize::InputArchive o;
+    archive.read("bc_optimizer", o);
+    bc_optimizer->load(o);
+  }
+  torch::Tensor labels, starts, lengths;
+  archive.read("demo_observations", demo_observations);
+  archive.read("demo_actions", demo_actions);
+  archive.read("demo_labels", labels);
+  archive.read("demo_starts", starts);
+  archive.read("demo_lengths", lengths);
+  if (labels.numel() > 0) demo_labels = labels;
+  demo_segments = Segments();
+  for (int64_t i = 0; i < starts.numel(); ++i) {
+    demo_segments.starts.push_back(starts[i].item<int64_t>());
+    demo_segments.lengths.push_back(lengths[i].item<int64_t>());
+  }
+  at::Generator generator = at::detail::getDefaultCPUGenerator();
+  generator.set_state(rng);
+}
+
+void run_training(Trainer& trainer, const std::atomic<bool>& stop,
+                  const std::function<void(const TrainProgress&)>& progress) {
+  while (!trainer.done()) {
+    if (stop) {
+      trainer.checkpoint();
+      return;
+    }
+    const TrainProgress p = trainer.iterate();
+    if (progress) progress(p);
+  }
+}
+
+}  // namespace hairl

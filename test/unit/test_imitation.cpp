@@ -1,0 +1,376 @@
+// The imitation-learning pieces: E-step, log-space discriminator, posterior,
+// and the trainer's configuration and resume.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "hairl/il/estep.h"
+#include "hairl/il/trainer.h"
+#include "hairl/io/checked_file.h"
+#include "hairl/nn/discriminator.h"
+#include "hairl/nn/posterior.h"
+#include "hairl/rl/segments.h"
+#include "test_helpers.h"
+
+namespace hairl {
+namespace {
+
+double path_score(const torch::Tensor& high, const torch::Tensor& low,
+                  const std::vector<int64_t>& path) {
+  const int64_t n = low.size(1);
+  double score =
+      high[0][n][path[0]].item<double>() + low[0][path[0]].item<double>();
+  for (size_t t = 1; t < path.size(); ++t) {
+    score += high[t][path[t - 1]][path[t]].item<double>() +
+             low[t][path[t]].item<double>();
+  }
+  return score;
+}
+
+TEST(Viterbi, FindsTheBestPathOfABruteForceEnumeration) {
+  torch::manual_seed(3);
+  for (int trial = 0; trial < 5; ++trial) {
+    const int64_t length = 6, n = 3;
+    const torch::Tensor high =
+        torch::log_softmax(torch::randn({length, n + 1, n}) * 2, -1)
+            .to(torch::kDouble);
+    const torch::Tensor low = torch::randn({length, n}, torch::kDouble) * 3;
+    double best = -INFINITY;
+    std::vector<int64_t> path(length);
+    for (int64_t code = 0; code < 729; ++code) {  // 3^6 paths
+      int64_t c = code;
+      for (int64_t t = 0; t < length; ++t, c /= n) path[t] = c % n;
+      best = std::max(best, path_score(high, low, path));
+    }
+    const std::vector<int64_t> found = viterbi_path(high, low);
+    ASSERT_EQ(found.size(), static_cast<size_t>(length));
+    EXPECT_NEAR(path_score(high, low, found), best, 1e-9) << "trial " << trial;
+  }
+}
+
+TEST(Viterbi, LabelAgreementTakesTheBestRenaming) {
+  EXPECT_DOUBLE_EQ(label_agreement({1, 1, 0, 0}, {0, 0, 1, 1}, 2), 1.0);
+  EXPECT_DOUBLE_EQ(label_agreement({1, 1, 1, 0}, {0, 0, 1, 1}, 2), 0.75);
+  EXPECT_THROW(label_agreement({0, 1}, {0}, 2), std::invalid_argument);
+  EXPECT_THROW(label_agreement({0, 2}, {0, 1}, 2), std::invalid_argument);
+}
+
+TEST(Segments, SplitARolloutAtEpisodeStarts) {
+  // 2 environments x 4 steps, time-major; option count 2 (dummy 2).
+  // env 0 starts a new episode at t = 2; env 1 runs through.
+  const torch::Tensor prev = torch::tensor({2, 1, 0, 1, 2, 0, 1, 1});
+  const Segments s = rollout_segments(prev, 4, 2, 2);
+  ASSERT_EQ(s.count(), 3);
+  EXPECT_EQ(s.rows(), 8);
+  EXPECT_EQ(s.row(0, 1), 2);  // env 0, t = 1
+  EXPECT_EQ(s.lengths[0], 2);
+  EXPECT_EQ(s.starts[1], 4);  // env 0's second episode starts at t = 2
+  EXPECT_EQ(s.lengths[2], 4);
+  const torch::Tensor options = torch::tensor({0, 1, 1, 1, 1, 1, 0, 0});
+  const torch::Tensor p = previous_options(options, s, 2);
+  EXPECT_TRUE(p.equal(torch::tensor({2, 2, 0, 1, 2, 1, 1, 1})));
+}
+
+TEST(Discriminator, LogSpaceDMatchesTheDirectFormulaAndStaysFinite) {
+  const torch::Tensor f = torch::tensor({-3.0, 0.0, 1.5, 4.0}, torch::kDouble);
+  const torch::Tensor log_pi =
+      torch::tensor({2.0, -1.0, 0.5, -6.0}, torch::kDouble);
+  const torch::Tensor direct = f.exp() / (f.exp() + log_pi.exp());
+  const torch::Tensor logit = f - log_pi;
+  EXPECT_TRUE(torch::allclose(log_d(logit).exp(), direct, 1e-12, 1e-12));
+  EXPECT_TRUE(
+      torch::allclose(log_one_minus_d(logit).exp(), 1 - direct, 1e-12, 1e-12));
+  // The reward log D - log(1 - D) is the logit itself.
+  EXPECT_TRUE(torch::allclose(log_d(logit) - log_one_minus_d(logit), logit,
+                              1e-9, 1e-9));
+  // A density of e^100 (sigma near e^-20 in a few dimensions) or e^-100:
+  // in float the direct formula gives inf/inf or 0/0; log space does not.
+  const torch::Tensor big_f = torch::tensor({100.0f, -100.0f, 100.0f});
+  const torch::Tensor big_log_pi = torch::tensor({100.0f, 100.0f, -100.0f});
+  const torch::Tensor naive = big_f.exp() / (big_f.exp() + big_log_pi.exp());
+  EXPECT_TRUE(naive.isnan().any().item<bool>());
+  const torch::Tensor stable = log_d(big_f - big_log_pi);
+  EXPECT_TRUE(stable.isfinite().all().item<bool>());
+  EXPECT_NEAR(stable[0].item<double>(), std::log(0.5), 1e-6);
+  EXPECT_NEAR(stable[1].item<double>(), -200.0, 1e-3);
+  EXPECT_TRUE(
+      log_one_minus_d(big_f - big_log_pi).isfinite().all().item<bool>());
+}
+
+TEST(Discriminator, HasOneOutputPerOptionPair) {
+  torch::manual_seed(0);
+  Discriminator d(3, 2, 4, DiscriminatorConfig());
+  const torch::Tensor obs = torch::randn({1, 3}).expand({2, 3});
+  const torch::Tensor act = torch::randn({1, 2}).expand({2, 2});
+  const torch::Tensor f =
+      d->forward(obs, torch::tensor({4, 0}), torch::tensor({1, 1}), act);
+  EXPECT_NE(f[0].item<double>(), f[1].item<double>());  // pair (4,1) vs (0,1)
+  Discriminator flat(3, 2, 0, DiscriminatorConfig());
+  EXPECT_EQ(
+      flat->forward(obs, torch::tensor({4, 0}), torch::tensor({1, 1}), act)
+          .sizes(),
+      torch::IntArrayRef({2}));
+}
+
+// Sequences whose hidden option switches rarely and shows, noisily, in the
+// observation: a posterior that learns them must recover the options.
+struct Synthetic {
+  torch::Tensor observations, options;
+  Segments segments;
+};
+Synthetic synthetic_sequences(int count, int length,
+                              const torch::Tensor& means) {
+  const int64_t options = means.size(0);
+  Synthetic s;
+  s.observations = torch::empty({count * length, 3});
+  s.options = torch::empty({count * length}, torch::kLong);
+  for (int i = 0; i < count; ++i) {
+    s.segments.starts.push_back(i * length);
+    s.segments.lengths.push_back(length);
+    int64_t z = torch::randint(options, {1}).item<int64_t>();
+    for (int t = 0; t < length; ++t) {
+      if (torch::rand({1}).item<double>() < 0.05) {
+        z = torch::randint(options, {1}).item<int64_t>();
+      }
+      s.options[i * length + t] = z;
+      s.observations[i * length + t] = means[z] + 0.7 * torch::randn({3});
+    }
+  }
+  return s;
+}
+
+TEST(Posterior, RecoversKnownOptionsOnSyntheticSequences) {
+  torch::set_num_threads(1);
+  torch::manual_seed(5);
+  const int n = 3;
+  const torch::Tensor means = torch::randn({n, 3}) * 1.5;
+  const Synthetic train = synthetic_sequences(32, 60, means);
+  const Synthetic test = synthetic_sequences(16, 60, means);
+  Posterior posterior(3, n, PosteriorConfig());
+  torch::optim::Adam adam(posterior->parameters(),
+                          torch::optim::AdamOptions(1e-2));
+  const torch::Tensor prev = previous_options(train.options, train.segments, n);
+  for (int epoch = 0; epoch < 40; ++epoch) {
+    const torch::Tensor loss = torch::nll_loss(
+        posterior->log_probs(train.observations, prev, train.segments),
+        train.options);
+    adam.zero_grad();
+    loss.backward();
+    adam.step();
+  }
+  // On unseen sequences, teacher-forced argmax and free-running samples.
+  const torch::Tensor test_prev =
+      previous_options(test.options, test.segments, n);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor guess =
+      posterior->log_probs(test.observations, test_prev, test.segments)
+          .argmax(-1);
+  const double forced =
+      guess.eq(test.options).to(torch::kDouble).mean().item<double>();
+  EXPECT_GT(forced, 0.95);  // seeds 1-6: 0.974 to 0.994
+  const torch::Tensor sampled =
+      posterior->sample(test.observations, test.segments);
+  const double free_running =
+      sampled.eq(test.options).to(torch::kDouble).mean().item<double>();
+  EXPECT_GT(free_running, 0.8);  // seeds 1-6: 0.855 to 0.986
+}
+
+// Demos from a fixed open-loop gait: enough for the trainer's mechanics.
+Demonstrations scripted_demos(const std::string& task_name, int episodes,
+                              int length) {
+  const test::TaskFixture f = test::load_task(task_name);
+  Env env(f.model, f.task, 7);
+  Demonstrations demos;
+  demos.task = task_name;
+  demos.observation_size = env.observation_size();
+  demos.action_size = env.action_size();
+  for (int e = 0; e < episodes; ++e) {
+    DemoEpisode episode;
+    std::vector<Eigen::VectorXd> obs, act;
+    std::vector<double> rewards;
+    env.reset();
+    for (int t = 0; t < length; ++t) {
+      Eigen::VectorXd a(env.action_size());
+      for (int i = 0; i < a.size(); ++i) a[i] = 0.5 * std::sin(0.3 * t + i);
+      obs.push_back(env.observation());
+      act.push_back(a);
+      const EnvStep step = env.step(a);
+      rewards.push_back(step.reward);
+      if (step.done()) break;
+    }
+    episode.observations.resize(obs.size(), demos.observation_size);
+    episode.actions.resize(obs.size(), demos.action_size);
+    episode.rewards.resize(obs.size());
+    for (size_t t = 0; t < obs.size(); ++t) {
+      episode.observations.row(t) = obs[t];
+      episode.actions.row(t) = act[t];
+      episode.rewards[t] = rewards[t];
+    }
+    episode.source = "scripted#" + std::to_string(e);
+    demos.episodes.push_back(std::move(episode));
+  }
+  return demos;
+}
+
+TrainerConfig tiny_config(const std::string& algo) {
+  TrainerConfig c;
+  c.algo = algo;
+  c.iterations = 4;
+  c.demo_steps = 0;
+  c.ppo.envs = 2;
+  c.ppo.steps = 64;
+  c.ppo.epochs = 2;
+  c.ppo.minibatch = 64;
+  c.discriminator_every = 2;
+  c.discriminator_epochs = 2;
+  c.discriminator_minibatch = 64;
+  c.discriminator.hidden = {32};
+  c.posterior.hidden = 16;
+  c.posterior_epochs = 2;
+  c.bc_epochs = 2;
+  c.eval_every = 2;
+  c.eval_episodes = 1;
+  c.checkpoint_every = 2;
+  return c;
+}
+
+std::string fresh_dir(const std::string& name) {
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("hairl_test_" + name))
+          .string();
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(TrainerConfig, RefusesBadValuesNamingThem) {
+  TrainerConfig c;
+  c.algo = "hairll";
+  try {
+    c.validate();
+    FAIL() << "an unknown algo was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("hairll"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("option_gail"), std::string::npos);
+  }
+  c = TrainerConfig();
+  c.e_step = "guess";
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  EXPECT_THROW(read_trainer_config(Config::from_string("itrations: 3")),
+               std::invalid_argument);
+  // The YAML written into checkpoints reads back to the same config.
+  TrainerConfig custom = tiny_config("hgail");
+  const TrainerConfig again =
+      read_trainer_config(Config::from_string(trainer_config_to_yaml(custom)));
+  EXPECT_EQ(trainer_config_to_yaml(again), trainer_config_to_yaml(custom));
+}
+
+TEST(Trainer, RefusesDemosOfAnotherTask) {
+  const Demonstrations walker = scripted_demos("walker2d", 1, 20);
+  EXPECT_THROW(Trainer(tiny_config("hairl"), walker, HAIRL_MODEL_DIR,
+                       fresh_dir("wrong_task")),
+               std::invalid_argument);
+  Demonstrations empty;
+  empty.task = "hopper";
+  EXPECT_THROW(
+      Trainer(tiny_config("hairl"), empty, HAIRL_MODEL_DIR, fresh_dir("none")),
+      std::invalid_argument);
+}
+
+TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
+  const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  for (const std::string& algo : algorithm_names()) {
+    SCOPED_TRACE(algo);
+    TrainerConfig config = tiny_config(algo);
+    config.iterations = 2;
+    const std::string dir = fresh_dir("algo_" + algo);
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR, dir);
+    std::atomic<bool> stop{false};
+    int calls = 0;
+    run_training(trainer, stop, [&](const TrainProgress& p) {
+      ++calls;
+      EXPECT_TRUE(std::isfinite(p.ppo.loss_low));
+      if (algorithm(algo).imitation == "bc") {
+        EXPECT_TRUE(std::isfinite(p.bc_loss));
+      } else if (p.iteration == 1) {
+        EXPECT_TRUE(std::isfinite(p.expert_accuracy));
+        EXPECT_TRUE(std::isfinite(p.imitation_reward));
+      }
+    });
+    EXPECT_EQ(calls, 2);
+    EXPECT_TRUE(trainer.done());
+    for (const std::string& file :
+         {trainer.files().state, trainer.files().policy, trainer.files().best,
+          trainer.files().metrics, trainer.files().config}) {
+      EXPECT_TRUE(std::filesystem::exists(file)) << file;
+    }
+    EXPECT_EQ(trainer.policy()->num_options(),
+              algorithm(algo).hierarchical ? 4 : 1);
+  }
+}
+
+TEST(Trainer, ResumesAKilledRunToTheSameResult) {
+  const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  const TrainerConfig config = tiny_config("hairl");
+  const std::string whole = fresh_dir("whole"), killed = fresh_dir("killed");
+  std::atomic<bool> stop{false};
+  {
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR, whole);
+    run_training(trainer, stop, nullptr);
+  }
+  {
+    // Iterations 1-3, then "killed": the checkpoint is from iteration 2
+    // and metrics.csv has a row for iteration 3 that the resume redoes.
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR, killed);
+    for (int i = 0; i < 3; ++i) trainer.iterate();
+  }
+  std::unique_ptr<Trainer> resumed = Trainer::resume(killed, HAIRL_MODEL_DIR);
+  EXPECT_EQ(resumed->iteration(), 2);
+  run_training(*resumed, stop, nullptr);
+  EXPECT_TRUE(resumed->done());
+
+  std::unique_ptr<Trainer> reference = Trainer::resume(whole, HAIRL_MODEL_DIR);
+  const auto a = reference->policy()->named_parameters();
+  const auto b = resumed->policy()->named_parameters();
+  for (const auto& item : a) {
+    EXPECT_TRUE(item.value().equal(*b.find(item.key()))) << item.key();
+  }
+  // The same rows, but for the wall-clock columns.
+  auto without_times = [](const std::string& text) {
+    std::string out;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      std::istringstream cells(line);
+      std::string cell;
+      for (int column = 0; std::getline(cells, cell, ','); ++column) {
+        if (column != 2 && column != 3 && column < 20) out += cell + ",";
+      }
+      out += "\n";
+    }
+    return out;
+  };
+  EXPECT_EQ(without_times(read_all(whole + "/metrics.csv")),
+            without_times(read_all(killed + "/metrics.csv")));
+  // A new run is refused where one exists.
+  EXPECT_THROW(Trainer(config, demos, HAIRL_MODEL_DIR, killed),
+               std::invalid_argument);
+}
+
+TEST(Trainer, RefusesADamagedState) {
+  const std::string dir = fresh_dir("damaged");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/state.pt") << "not a state";
+  EXPECT_THROW(Trainer::resume(dir, HAIRL_MODEL_DIR), CheckpointError);
+  EXPECT_THROW(Trainer::resume(fresh_dir("missing"), HAIRL_MODEL_DIR),
+               CheckpointError);
+}
+
+}  // namespace
+}  // namespace hairl
