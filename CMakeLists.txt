@@ -20,11 +20,12 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
 find_package(Torch REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_message_files(FILES Action.msg DemoInfo.msg Observation.msg
-  OptionSwitch.msg RecordProgress.msg)
-add_service_files(FILES GetInfo.srv LoadCheckpoint.srv RecordDemos.srv Reset.srv
-  SetOption.srv Step.srv)
+  OptionSwitch.msg RecordProgress.msg TrainProgress.msg)
+add_service_files(FILES Evaluate.srv GetInfo.srv LoadCheckpoint.srv
+  RecordDemos.srv Reset.srv SetOption.srv Step.srv Train.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 # Downstream catkin packages get MuJoCo's and Eigen's paths through catkin.
@@ -77,7 +78,8 @@ add_library(hairl_learning
   src/rl/ppo.cpp
   src/rl/reward_scaler.cpp
   src/rl/segments.cpp)
-target_link_libraries(hairl_learning PUBLIC hairl_core ${TORCH_LIBRARIES})
+target_link_libraries(hairl_learning PUBLIC hairl_core ${TORCH_LIBRARIES}
+  PRIVATE ZLIB::ZLIB)
 # <torch/torch.h> costs ~18 s per file: compile it once.
 target_precompile_headers(hairl_learning PRIVATE <torch/torch.h>)
 
@@ -122,7 +124,7 @@ add_dependencies(demo_recorder ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(trainer_node src/nodes/trainer_node.cpp)
 target_include_directories(trainer_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(trainer_node hairl_ros ${catkin_LIBRARIES})
+target_link_libraries(trainer_node hairl_ros hairl_learning ${catkin_LIBRARIES})
 add_dependencies(trainer_node ${PROJECT_NAME}_generate_messages_cpp)
 
 # Benchmarks (make bench).
@@ -225,6 +227,15 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_record PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_record hairl_ros ${catkin_LIBRARIES})
   add_dependencies(test_record sim_node policy_node demo_recorder trainer_node
+    ${PROJECT_NAME}_generate_messages_cpp)
+
+  add_rostest_gtest(test_trainer_node test/ros/train.test
+    test/ros/test_trainer_node.cpp)
+  target_include_directories(test_trainer_node PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_trainer_node hairl_ros ${catkin_LIBRARIES})
+  target_compile_definitions(test_trainer_node PRIVATE
+    HAIRL_TRAIN_TOOL="$<TARGET_FILE:hairl_train>")
+  add_dependencies(test_trainer_node trainer_node hairl_train
     ${PROJECT_NAME}_generate_messages_cpp)
 
   add_rostest_gtest(test_policy_node test/ros/deploy.test

@@ -26,6 +26,7 @@
   <depend>rosbag</depend>
   <depend>eigen</depend>
   <depend>mujoco</depend>
+  <depend>zlib</depend>
   <exec_depend>gnuplot</exec_depend>
 
   <test_depend>rostest</test_depend>

@@ -54,6 +54,7 @@ policy:                   # the SA hierarchical policy (nn/option_policy.h)
   critic_hidden: [64, 64]
   activation: relu
   log_std: state          # a state-dependent log-std head, as the paper's low level
+  log_std_init: -0.5      # below log_std_max: a log-std at the clamp has no gradient and stays there
   log_std_min: -20.0
   log_std_max: 0.0
   mean_limit: 10.0

@@ -14,7 +14,7 @@ packages=(
   python3-sensor-msgs python3-geometry-msgs python3-std-srvs python3-tf2-msgs
   python3-rosgraph-msgs
   libeigen3-dev libgtest-dev libyaml-cpp-dev libmujoco-dev libqhull-dev libgl-dev
-  libtorch-dev libopenblas0-pthread gnuplot-nox
+  libtorch-dev libopenblas0-pthread zlib1g-dev gnuplot-nox
   cmake g++ make clang-format catkin-lint
 )
 

@@ -167,7 +167,12 @@ struct Trainer::State {
 
   // The training demos: raw observations and actions, episode after
   // episode, with the demonstrator's option labels when annotated.
+  // Demo actions are clipped to the control range on loading: the robot
+  // executed the clipped action, and an expert's unclipped means (Hopper's
+  // reach 4) would let the discriminator tell it from any policy by values
+  // that change nothing in the simulation.
   torch::Tensor demo_observations, demo_actions, demo_labels;
+  torch::Tensor action_low, action_high;  // the control range
   Segments demo_segments;
   double demo_return = NAN;
 
@@ -176,6 +181,9 @@ struct Trainer::State {
   double seconds = 0;  // over every session of the run
   double best_return = -INFINITY;
 
+  torch::Tensor executed(const torch::Tensor& actions) const {
+    return torch::max(torch::min(actions, action_high), action_low);
+  }
   bool trains_posterior() const {
     return algo.hierarchical &&
            (algo.directed_info || config.e_step == "posterior");
@@ -183,13 +191,14 @@ struct Trainer::State {
   int options() const { return policy->num_options(); }
 
   void build();
-  torch::Tensor demo_options(const torch::Tensor& normalized, TrainProgress& p);
+  torch::Tensor demo_options(const torch::Tensor& normalized,
+                             TrainerProgress& p);
   void train_discriminator(const Rollout& rollout,
                            const torch::Tensor& demo_normalized,
-                           const torch::Tensor& labels, TrainProgress& p);
+                           const torch::Tensor& labels, TrainerProgress& p);
   torch::Tensor imitation_rewards(const Rollout& rollout);
-  torch::Tensor train_posterior(const Rollout& rollout, TrainProgress& p);
-  void behaviour_cloning(TrainProgress& p);
+  torch::Tensor train_posterior(const Rollout& rollout, TrainerProgress& p);
+  void behaviour_cloning(TrainerProgress& p);
   void save_state() const;
   void load_state(torch::serialize::InputArchive& archive);
 };
@@ -226,6 +235,13 @@ void Trainer::State::build() {
         torch::optim::AdamOptions(config.discriminator_lr)
             .weight_decay(config.discriminator_weight_decay));
   }
+  const ControlRange range = control_range(*model);
+  action_low = torch::from_blob(const_cast<double*>(range.low.data()),
+                                {range.low.size()}, torch::kDouble)
+                   .to(torch::kFloat);
+  action_high = torch::from_blob(const_cast<double*>(range.high.data()),
+                                 {range.high.size()}, torch::kDouble)
+                    .to(torch::kFloat);
   if (trains_posterior()) {
     posterior =
         Posterior(collector->observation_size(), options(), config.posterior);
@@ -323,6 +339,7 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
     throw std::invalid_argument(
         "the demonstrations hold a non-finite observation or action");
   }
+  s.demo_actions = s.executed(s.demo_actions);
   // Behaviour cloning never rolls out: the demos give the statistics.
   if (s.algo.imitation == "bc")
     s.policy->update_normalizer(s.demo_observations);
@@ -399,7 +416,7 @@ double Trainer::demo_return() const { return s_->demo_return; }
 double Trainer::best_return() const { return s_->best_return; }
 
 torch::Tensor Trainer::State::demo_options(const torch::Tensor& normalized,
-                                           TrainProgress& p) {
+                                           TrainerProgress& p) {
   if (!algo.hierarchical) {
     return torch::zeros({normalized.size(0)}, torch::kLong);
   }
@@ -416,7 +433,7 @@ torch::Tensor Trainer::State::demo_options(const torch::Tensor& normalized,
 void Trainer::State::train_discriminator(const Rollout& rollout,
                                          const torch::Tensor& demo_normalized,
                                          const torch::Tensor& labels,
-                                         TrainProgress& p) {
+                                         TrainerProgress& p) {
   const bool airl = algo.imitation == "airl";
   const torch::Tensor demo_prev =
       previous_options(labels, demo_segments, policy->initial_option());
@@ -471,7 +488,7 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
           discriminator->forward(rollout.observations.index_select(0, pi),
                                  rollout.prev_options.index_select(0, pi),
                                  rollout.options.index_select(0, pi),
-                                 rollout.actions.index_select(0, pi));
+                                 executed(rollout.actions.index_select(0, pi)));
       torch::Tensor expert_logit = expert_f, policy_logit = policy_f;
       if (airl) {
         expert_logit = expert_f - demo_log_pi.index_select(0, ei);
@@ -510,7 +527,7 @@ torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
   torch::NoGradGuard no_grad;
   const torch::Tensor f =
       discriminator->forward(rollout.observations, rollout.prev_options,
-                             rollout.options, rollout.actions);
+                             rollout.options, executed(rollout.actions));
   if (algo.imitation == "gail") return -log_one_minus_d(f);
   // logit(D) = f - log pi = log D - log(1 - D), the paper's AIRL reward.
   const torch::Tensor logit =
@@ -519,7 +536,7 @@ torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
 }
 
 torch::Tensor Trainer::State::train_posterior(const Rollout& rollout,
-                                              TrainProgress& p) {
+                                              TrainerProgress& p) {
   const auto start = Clock::now();
   const Segments segments = rollout_segments(
       rollout.prev_options, rollout.steps, rollout.envs, options());
@@ -543,7 +560,7 @@ torch::Tensor Trainer::State::train_posterior(const Rollout& rollout,
   return bonus;
 }
 
-void Trainer::State::behaviour_cloning(TrainProgress& p) {
+void Trainer::State::behaviour_cloning(TrainerProgress& p) {
   const torch::Tensor normalized = policy->normalize(demo_observations);
   const torch::Tensor labels = demo_options(normalized, p);
   const torch::Tensor prev =
@@ -576,11 +593,11 @@ void Trainer::State::behaviour_cloning(TrainProgress& p) {
   p.time_ppo += since(start);
 }
 
-TrainProgress Trainer::iterate() {
+TrainerProgress Trainer::iterate() {
   State& s = *s_;
   if (done()) throw std::logic_error("the run has finished its iterations");
   const auto start = Clock::now();
-  TrainProgress p;
+  TrainerProgress p;
   p.iterations = s.config.iterations;
   p.demo_return = s.demo_return;
   const double progress =
@@ -778,13 +795,13 @@ void Trainer::State::load_state(torch::serialize::InputArchive& archive) {
 }
 
 void run_training(Trainer& trainer, const std::atomic<bool>& stop,
-                  const std::function<void(const TrainProgress&)>& progress) {
+                  const std::function<void(const TrainerProgress&)>& progress) {
   while (!trainer.done()) {
     if (stop) {
       trainer.checkpoint();
       return;
     }
-    const TrainProgress p = trainer.iterate();
+    const TrainerProgress p = trainer.iterate();
     if (progress) progress(p);
   }
 }

@@ -9,7 +9,7 @@ FlatPolicyImpl::FlatPolicyImpl(int observation_size, int action_size,
     : PolicyImpl(observation_size, action_size, config) {
   actor_ = register_module("actor", Mlp(observation_size, config_.actor_hidden,
                                         actor_outputs(), config_.activation));
-  log_std_ = make_log_std_parameter();
+  log_std_ = make_log_std(*actor_);
   critic_ = register_module(
       "critic",
       Mlp(observation_size, config_.critic_hidden, 1, config_.activation));

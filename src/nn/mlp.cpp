@@ -23,7 +23,8 @@ MlpImpl::MlpImpl(int inputs, const std::vector<int>& hidden, int outputs,
     }
     width = h;
   }
-  layers_->push_back(torch::nn::Linear(width, outputs));
+  output_ = torch::nn::Linear(width, outputs);
+  layers_->push_back(output_);
   register_module("layers", layers_);
 }
 

@@ -44,7 +44,7 @@ OptionPolicyImpl::OptionPolicyImpl(int observation_size, int action_size,
   actor_ =
       register_module("actor", Mlp(observation_size + e, config_.actor_hidden,
                                    actor_outputs(), config_.activation));
-  log_std_ = make_log_std_parameter();
+  log_std_ = make_log_std(*actor_);
   critic_ = register_module(
       "critic",
       Mlp(observation_size, config_.critic_hidden, n, config_.activation));

@@ -105,8 +105,14 @@ GaussianParams PolicyImpl::gaussian_head(
   return params;
 }
 
-torch::Tensor PolicyImpl::make_log_std_parameter() {
-  if (config_.log_std == "state") return {};
+torch::Tensor PolicyImpl::make_log_std(MlpImpl& actor) {
+  if (config_.log_std == "state") {
+    torch::NoGradGuard no_grad;
+    torch::nn::Linear& out = actor.output_layer();
+    out->bias.narrow(0, action_size_, action_size_).fill_(config_.log_std_init);
+    out->weight.narrow(0, action_size_, action_size_).mul_(0.01);
+    return {};
+  }
   return register_parameter("log_std",
                             torch::full({action_size_}, config_.log_std_init));
 }

@@ -1,17 +1,358 @@
-// trainer_node: the learning side of hairl on ROS. Today it records
-// demonstrations from a running system (~record_demos); training and
-// evaluation services come with the H-AIRL trainer. Recording lives in
-// hairl::DemoRecording; this file only translates.
+// trainer_node: the learning side of hairl on ROS. It records
+// demonstrations from a running system (~record_demos), runs one learning
+// run at a time in a background thread (~train, ~stop, progress on
+// ~progress) and evaluates checkpoints (~evaluate). Recording lives in
+// hairl::DemoRecording and learning in hairl::Trainer; this file only
+// translates.
+#include <hairl/Evaluate.h>
 #include <hairl/GetInfo.h>
 #include <hairl/RecordDemos.h>
 #include <hairl/RecordProgress.h>
+#include <hairl/Train.h>
+#include <hairl/TrainProgress.h>
+#include <ros/package.h>
 #include <ros/ros.h>
+#include <std_srvs/Trigger.h>
 
+#include <atomic>
+#include <cmath>
 #include <memory>
+#include <mutex>
+#include <numeric>
+#include <thread>
 
+#include "hairl/il/trainer.h"
+#include "hairl/io/checkpoint.h"
+#include "hairl/ros/demo_bag.h"
 #include "hairl/ros/demo_recording.h"
+#include "hairl/sim/model.h"
 
 namespace {
+
+std::string models_dir() { return ros::package::getPath("hairl") + "/models"; }
+
+// The settings a run starts from: the node's parameters, then the request.
+struct RunRequest {
+  std::string task, algo, output;
+  std::vector<std::string> demos;
+  int64_t seed = 0;
+  int iterations = 0;
+  bool resume = false;
+};
+
+class Training {
+ public:
+  Training(ros::NodeHandle& pnh) : pnh_(pnh) {
+    pnh.param<std::string>(
+        "config", config_path_,
+        ros::package::getPath("hairl") + "/config/hairl.yaml");
+    pnh.param<std::string>("task", defaults_.task, "");
+    pnh.param<std::string>("algo", defaults_.algo, "");
+    int seed = 0;
+    pnh.param("seed", seed, 0);
+    defaults_.seed = seed;
+    pnh.param("iterations", defaults_.iterations, 0);
+    if (!pnh.getParam("demos", defaults_.demos)) {
+      std::string one;
+      if (pnh.getParam("demos", one) && !one.empty()) {
+        defaults_.demos = split(one);
+      }
+    }
+    pnh.param<std::string>("output_root", output_root_, "hairl_runs");
+    pnh.param("eval_episodes", eval_episodes_, 10);
+    pnh.param("exit_when_done", exit_when_done_, false);
+    progress_pub_ = pnh.advertise<hairl::TrainProgress>("progress", 100);
+    train_srv_ = pnh.advertiseService("train", &Training::on_train, this);
+    stop_srv_ = pnh.advertiseService("stop", &Training::on_stop, this);
+    evaluate_srv_ =
+        pnh.advertiseService("evaluate", &Training::on_evaluate, this);
+  }
+
+  ~Training() {
+    stop_ = true;
+    if (worker_.joinable()) worker_.join();
+  }
+
+  // ~autostart / ~resume: a run from the parameters alone.
+  void autostart() {
+    bool autostart = false;
+    std::string resume;
+    pnh_.param("autostart", autostart, false);
+    pnh_.param<std::string>("resume", resume, "");
+    if (!autostart && resume.empty()) return;
+    std::string output;
+    pnh_.param<std::string>("output", output, "");
+    hairl::Train srv;
+    srv.request.seed = -1;
+    srv.request.output = resume.empty() ? output : resume;
+    srv.request.resume = !resume.empty();
+    on_train(srv.request, srv.response);
+    if (!srv.response.success) {
+      ROS_ERROR("trainer_node: %s", srv.response.message.c_str());
+      if (exit_when_done_) ros::shutdown();
+    }
+  }
+
+ private:
+  static std::vector<std::string> split(const std::string& text) {
+    std::vector<std::string> parts;
+    std::istringstream in(text);
+    for (std::string part; in >> part;) parts.push_back(part);
+    return parts;
+  }
+
+  bool on_train(hairl::Train::Request& req, hairl::Train::Response& res) {
+    res.success = false;
+    if (running_) {
+      res.message = "a run is going (" + run_id_ +
+                    "); wait for it to finish or call ~stop first";
+      return true;
+    }
+    if (worker_.joinable()) worker_.join();
+    RunRequest run = defaults_;
+    if (!req.task.empty()) run.task = req.task;
+    if (!req.algo.empty()) run.algo = req.algo;
+    if (!req.demos.empty()) run.demos = req.demos;
+    if (req.seed >= 0) run.seed = req.seed;
+    if (req.iterations > 0) run.iterations = req.iterations;
+    run.output = req.output;
+    run.resume = req.resume;
+    std::unique_ptr<hairl::Trainer> trainer;
+    try {
+      if (run.resume) {
+        if (run.output.empty()) {
+          throw std::invalid_argument("resume needs the run folder in output");
+        }
+        trainer = hairl::Trainer::resume(run.output, models_dir());
+      } else {
+        hairl::TrainerConfig config =
+            hairl::read_trainer_config(hairl::Config::from_file(config_path_));
+        if (!run.task.empty()) config.task = run.task;
+        if (!run.algo.empty()) config.algo = run.algo;
+        config.seed = static_cast<uint64_t>(run.seed);
+        if (run.iterations > 0) config.iterations = run.iterations;
+        config.validate();
+        if (run.demos.empty()) {
+          throw std::invalid_argument(
+              "no demonstration bags: give demos in the request or ~demos");
+        }
+        if (run.output.empty()) {
+          run.output = output_root_ + "/" + config.task + "_" + config.algo +
+                       "_s" + std::to_string(config.seed);
+        }
+        hairl::DemoLoadReport report;
+        const hairl::Demonstrations demos =
+            hairl::load_demo_bags(run.demos, config.task, &report);
+        for (const auto& w : report.warnings) {
+          ROS_WARN("trainer_node: %s", w.c_str());
+        }
+        trainer = std::make_unique<hairl::Trainer>(config, demos, models_dir(),
+                                                   run.output);
+      }
+    } catch (const std::exception& e) {
+      res.message = e.what();
+      return true;
+    }
+    const hairl::TrainerConfig& c = trainer->config();
+    run_id_ = trainer->files().folder;
+    last_policy_ = trainer->files().policy;
+    res.success = true;
+    res.run_id = run_id_;
+    res.message =
+        (run.resume ? "resuming " : "training ") + c.algo + " on " + c.task +
+        " (seed " + std::to_string(c.seed) + ") from " +
+        (run.resume ? "iteration " + std::to_string(trainer->iteration())
+                    : "scratch") +
+        " to " + std::to_string(c.iterations) + " iterations in " + run_id_ +
+        "; progress on ~progress";
+    ROS_INFO("trainer_node: %s", res.message.c_str());
+    stop_ = false;
+    running_ = true;
+    worker_ = std::thread(&Training::work, this, std::move(trainer));
+    return true;
+  }
+
+  void work(std::unique_ptr<hairl::Trainer> trainer) {
+    hairl::TrainerProgress last;
+    bool success = false;
+    std::string message;
+    try {
+      hairl::run_training(*trainer, stop_,
+                          [this, &last](const hairl::TrainerProgress& p) {
+                            last = p;
+                            publish(p, false, true, "");
+                          });
+      if (trainer->done()) {
+        const hairl::EpisodeStats stats = trainer->report(eval_episodes_);
+        message = summary(*trainer, stats);
+      } else {
+        message = "stopped at iteration " +
+                  std::to_string(trainer->iteration()) +
+                  " after saving; resume with resume:=" + run_id_;
+      }
+      success = true;
+      ROS_INFO("trainer_node: %s", message.c_str());
+    } catch (const std::exception& e) {
+      message = std::string("the run failed: ") + e.what();
+      ROS_ERROR("trainer_node: %s", message.c_str());
+    }
+    publish(last, true, success, message);
+    running_ = false;
+    if (exit_when_done_) ros::shutdown();
+  }
+
+  static std::string summary(const hairl::Trainer& trainer,
+                             const hairl::EpisodeStats& stats) {
+    const hairl::TrainerConfig& c = trainer.config();
+    const hairl::RunFiles& f = trainer.files();
+    const double mean_length =
+        std::accumulate(stats.lengths.begin(), stats.lengths.end(), 0.0) /
+        std::max<size_t>(1, stats.lengths.size());
+    char line[512];
+    std::string text = c.algo + " on " + c.task + " (seed " +
+                       std::to_string(c.seed) + ") finished " +
+                       std::to_string(trainer.iteration()) + " iterations\n";
+    std::snprintf(line, sizeof(line), "  %-28s %10s %9s %9s %9s %8s\n",
+                  "evaluation (deterministic)", "mean", "std", "min", "max",
+                  "length");
+    text += line;
+    std::snprintf(
+        line, sizeof(line), "  %-28s %10.1f %9.1f %9.1f %9.1f %8.0f\n",
+        ("final policy, " + std::to_string(stats.returns.size()) + " episodes")
+            .c_str(),
+        stats.mean(), stats.std(), stats.min(), stats.max(), mean_length);
+    text += line;
+    if (std::isfinite(trainer.demo_return())) {
+      std::snprintf(line, sizeof(line),
+                    "  %-28s %10.1f   (final / demos: %.1f %%)\n",
+                    "demonstrations", trainer.demo_return(),
+                    100.0 * stats.mean() / trainer.demo_return());
+      text += line;
+    }
+    std::snprintf(line, sizeof(line), "  %-28s %10.1f\n",
+                  "best periodic evaluation", trainer.best_return());
+    text += line;
+    text += "  checkpoint " + f.policy + " (best: " + f.best + ")\n";
+    text += "  metrics    " + f.metrics + "\n";
+    text += "  curve      " + f.curve + "\n";
+    text += "  result     " + f.result;
+    return text;
+  }
+
+  void publish(const hairl::TrainerProgress& p, bool done, bool success,
+               const std::string& message) {
+    hairl::TrainProgress m;
+    m.header.stamp = ros::Time::now();
+    m.run_id = run_id_;
+    m.iteration = p.iteration;
+    m.iterations = p.iterations;
+    m.env_steps = p.env_steps;
+    m.seconds = p.seconds;
+    m.steps_per_second = p.steps_per_second;
+    m.train_return = p.train_return;
+    m.evaluated = p.evaluated;
+    m.eval_return = p.eval_return;
+    m.eval_std = p.eval_std;
+    m.best_return = p.best_return;
+    m.demo_return = p.demo_return;
+    m.expert_accuracy = p.expert_accuracy;
+    m.policy_accuracy = p.policy_accuracy;
+    m.discriminator_loss = p.discriminator_loss;
+    m.posterior_loss = p.posterior_loss;
+    m.bc_loss = p.bc_loss;
+    m.imitation_reward = p.imitation_reward;
+    m.loss_high = p.ppo.loss_high;
+    m.loss_low = p.ppo.loss_low;
+    m.loss_value = p.ppo.loss_value;
+    m.approx_kl = p.ppo.approx_kl;
+    m.time_rollout = p.time_rollout;
+    m.time_e_step = p.time_e_step;
+    m.time_discriminator = p.time_discriminator;
+    m.time_posterior = p.time_posterior;
+    m.time_ppo = p.time_ppo;
+    m.time_evaluation = p.time_evaluation;
+    m.done = done;
+    m.success = success;
+    m.message = message;
+    progress_pub_.publish(m);
+  }
+
+  bool on_stop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    res.success = running_;
+    res.message = running_ ? "stopping " + run_id_ +
+                                 " after its current iteration and a "
+                                 "checkpoint; ~progress reports done"
+                           : "no run is going";
+    stop_ = true;
+    return true;
+  }
+
+  bool on_evaluate(hairl::Evaluate::Request& req,
+                   hairl::Evaluate::Response& res) {
+    res.success = false;
+    const std::string path =
+        req.checkpoint.empty() ? last_policy_ : req.checkpoint;
+    if (path.empty()) {
+      res.message = "no checkpoint given and no run yet to take policy.pt from";
+      return true;
+    }
+    const int episodes =
+        req.episodes == 0 ? 10 : static_cast<int>(req.episodes);
+    const uint64_t seed =
+        static_cast<uint64_t>(req.seed >= 0 ? req.seed : defaults_.seed);
+    try {
+      const hairl::PolicyCheckpoint checkpoint = hairl::load_policy(path);
+      std::shared_ptr<const hairl::Task> task =
+          hairl::make_task(checkpoint.task);
+      hairl::ModelPtr model =
+          hairl::load_model(models_dir() + "/" + task->model_file());
+      hairl::check_compatible(checkpoint, path, checkpoint.task,
+                              task->observation_size(*model), model->nu);
+      std::vector<hairl::DemoEpisode> recorded;
+      const hairl::EpisodeStats stats = hairl::evaluate_policy(
+          *checkpoint.policy, model, task, episodes, seed, req.deterministic,
+          req.bag.empty() ? nullptr : &recorded);
+      if (!req.bag.empty()) {
+        hairl::Demonstrations demos;
+        demos.task = checkpoint.task;
+        demos.observation_size = checkpoint.policy->observation_size();
+        demos.action_size = checkpoint.policy->action_size();
+        demos.episodes = std::move(recorded);
+        hairl::write_demo_bag(req.bag, demos,
+                              model->opt.timestep * task->frame_skip(),
+                              "evaluation of " + path);
+      }
+      res.mean = stats.mean();
+      res.std = stats.std();
+      res.min = stats.min();
+      res.max = stats.max();
+      res.returns = stats.returns;
+      res.lengths = stats.lengths;
+      res.success = true;
+      char text[256];
+      std::snprintf(text, sizeof(text),
+                    "%d %s episodes of %s: %.1f +- %.1f (min %.1f, max %.1f)",
+                    episodes, req.deterministic ? "deterministic" : "sampled",
+                    path.c_str(), res.mean, res.std, res.min, res.max);
+      res.message = text;
+      if (!req.bag.empty()) res.message += "; episodes in " + req.bag;
+    } catch (const std::exception& e) {
+      res.message = e.what();
+    }
+    return true;
+  }
+
+  ros::NodeHandle pnh_;
+  std::string config_path_, output_root_;
+  RunRequest defaults_;
+  int eval_episodes_ = 10;
+  bool exit_when_done_ = false;
+  std::atomic<bool> running_{false}, stop_{false};
+  std::string run_id_, last_policy_;
+  std::thread worker_;
+  ros::Publisher progress_pub_;
+  ros::ServiceServer train_srv_, stop_srv_, evaluate_srv_;
+};
 
 class TrainerNode {
  public:
@@ -122,6 +463,8 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "trainer_node");
   ros::NodeHandle nh, pnh("~");
   TrainerNode node(nh, pnh);
+  Training training(pnh);
+  training.autostart();
   ros::spin();
   return 0;
 }

@@ -33,7 +33,8 @@ double EpisodeStats::max() const {
 
 EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                              std::shared_ptr<const Task> task, int episodes,
-                             uint64_t seed, bool deterministic) {
+                             uint64_t seed, bool deterministic,
+                             std::vector<DemoEpisode>* record) {
   // All episodes at once, one batched policy call per step.
   const ControlRange range = control_range(*model);
   std::vector<std::unique_ptr<Env>> envs;
@@ -50,6 +51,13 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
   std::iota(running.begin(), running.end(), 0);
   torch::Tensor prev =
       torch::full({episodes}, policy.initial_option(), torch::kLong);
+  at::Generator generator = at::make_generator<at::CPUGeneratorImpl>(seed);
+  // Recorded rows, per episode.
+  std::vector<std::vector<Eigen::VectorXd>> seen(record ? episodes : 0),
+      sent(record ? episodes : 0);
+  std::vector<std::vector<int>> chosen_options(record ? episodes : 0);
+  std::vector<std::vector<double>> rewards(record ? episodes : 0);
+  std::vector<bool> terminated(episodes, false);
   while (!running.empty()) {
     const int64_t rows = static_cast<int64_t>(running.size());
     torch::Tensor raw = torch::empty({rows, obs_size}, torch::kDouble);
@@ -58,7 +66,7 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                   raw.data_ptr<double>() + r * obs_size);
     }
     const PolicyAction a =
-        act(policy, policy.normalize(raw), prev, deterministic);
+        act(policy, policy.normalize(raw), prev, deterministic, -1, generator);
     const torch::Tensor chosen = a.action.to(torch::kDouble).contiguous();
     std::vector<int> still;
     std::vector<int64_t> kept;
@@ -69,7 +77,15 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                                range.low[i], range.high[i]);
       }
       const int e = running[r];
+      if (record) {
+        seen[e].push_back(envs[e]->observation());
+        sent[e].push_back(action);
+        chosen_options[e].push_back(
+            static_cast<int>(a.option[r].item<int64_t>()));
+      }
       const EnvStep step = envs[e]->step(action);
+      if (record) rewards[e].push_back(step.reward);
+      terminated[e] = step.terminated;
       stats.returns[e] += step.reward;
       ++stats.lengths[e];
       if (!step.done()) {
@@ -79,6 +95,22 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
     }
     prev = a.option.index_select(0, torch::tensor(kept, torch::kLong));
     running.swap(still);
+  }
+  for (int e = 0; record && e < episodes; ++e) {
+    DemoEpisode episode;
+    const int length = stats.lengths[e];
+    episode.observations.resize(length, obs_size);
+    episode.actions.resize(length, act_size);
+    episode.rewards.resize(length);
+    for (int t = 0; t < length; ++t) {
+      episode.observations.row(t) = seen[e][t];
+      episode.actions.row(t) = sent[e][t];
+      episode.rewards[t] = rewards[e][t];
+    }
+    episode.options = chosen_options[e];
+    episode.terminated = terminated[e];
+    episode.source = "evaluation episode " + std::to_string(e);
+    record->push_back(std::move(episode));
   }
   return stats;
 }

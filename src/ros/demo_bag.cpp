@@ -16,6 +16,9 @@ DemoBagWriter::DemoBagWriter(const std::string& path)
     : path_(path), bag_(std::make_unique<rosbag::Bag>()) {
   try {
     bag_->open(path_ + ".active", rosbag::bagmode::Write);
+    // Demos are recorded once and shipped or copied often: BZ2 makes them
+    // about 3x smaller, and rosbag reads it transparently.
+    bag_->setCompression(rosbag::compression::BZ2);
   } catch (const rosbag::BagException& e) {
     throw DemoBagError("cannot write bag '" + path_ + ".active': " + e.what());
   }
@@ -50,6 +53,52 @@ void DemoBagWriter::close() {
   if (std::rename((path_ + ".active").c_str(), path_.c_str()) != 0) {
     throw DemoBagError("cannot move '" + path_ + ".active' to '" + path_ + "'");
   }
+}
+
+void write_demo_bag(const std::string& path, const Demonstrations& demos,
+                    double dt, const std::string& source) {
+  DemoBagWriter writer(path);
+  ros::Time clock(1.0);  // bag times: one tick per step
+  DemoInfo info;
+  info.task = demos.task;
+  info.observation_dim = demos.observation_size;
+  info.action_dim = demos.action_size;
+  info.dt = dt;
+  info.source = source;
+  writer.write(clock, info);
+  for (size_t e = 0; e < demos.episodes.size(); ++e) {
+    const DemoEpisode& episode = demos.episodes[e];
+    const int length = episode.length();
+    const bool labelled = static_cast<int>(episode.options.size()) == length;
+    const bool rewarded = episode.rewards.size() == length;
+    for (int t = 0; t <= length; ++t) {
+      Observation obs;
+      obs.header.stamp = clock;
+      obs.episode = e + 1;
+      obs.step = static_cast<uint32_t>(t);
+      obs.episode_time = t * dt;
+      obs.reward = t > 0 && rewarded ? episode.rewards[t - 1] : 0.0;
+      if (t < length) {
+        const auto row = episode.observations.row(t);
+        obs.observation.assign(row.data(), row.data() + row.size());
+      } else {
+        // The terminal observation closes the episode; it has no state.
+        obs.terminated = episode.terminated;
+        obs.truncated = !episode.terminated;
+      }
+      writer.write(clock, obs);
+      if (t < length) {
+        Action action;
+        action.header.stamp = clock;
+        const auto row = episode.actions.row(t);
+        action.action.assign(row.data(), row.data() + row.size());
+        action.option = labelled ? episode.options[t] : -1;
+        writer.write(clock, action);
+      }
+      clock += ros::Duration(dt);
+    }
+  }
+  writer.close();
 }
 
 namespace {

@@ -25,11 +25,6 @@ int usage() {
   return 2;
 }
 
-std::vector<double> row(const torch::Tensor& t, int64_t i) {
-  const torch::Tensor r = t[i].reshape({-1}).to(torch::kDouble).contiguous();
-  return {r.data_ptr<double>(), r.data_ptr<double>() + r.numel()};
-}
-
 // The task whose observation and action sizes these are.
 std::string guess_task(int64_t obs, int64_t act, const std::string& models) {
   for (const auto& name : hairl::task_names()) {
@@ -83,8 +78,7 @@ int main(int argc, char** argv) {
 
     std::unique_ptr<hairl::Task> task;
     hairl::ModelPtr model;
-    hairl::DemoBagWriter writer(output);
-    ros::Time clock(1.0);  // bag times: one tick per step
+    hairl::Demonstrations demos;
     std::vector<double> returns;
     size_t steps = 0;
     for (size_t e = 0; e < trajectories.size(); ++e) {
@@ -102,11 +96,13 @@ int main(int argc, char** argv) {
         if (!p.isTensor())
           throw std::invalid_argument(where + ": a part is not a tensor");
       }
-      const torch::Tensor s = parts[0].toTensor();
+      const torch::Tensor s = parts[0].toTensor().to(torch::kDouble);
       const torch::Tensor c =
           parts.size() == 4 ? parts[1].toTensor() : torch::Tensor();
-      const torch::Tensor a = parts[parts.size() - 2].toTensor();
-      const torch::Tensor r = parts.back().toTensor().reshape({-1});
+      const torch::Tensor a =
+          parts[parts.size() - 2].toTensor().to(torch::kDouble);
+      const torch::Tensor r =
+          parts.back().toTensor().reshape({-1}).to(torch::kDouble);
       const int64_t length = s.size(0);
       if (s.dim() != 2 || a.dim() != 2 || a.size(0) != length ||
           r.size(0) != length) {
@@ -127,60 +123,46 @@ int main(int argc, char** argv) {
               std::to_string(task->observation_size(*model)) + " and " +
               std::to_string(model->nu));
         }
-        hairl::DemoInfo info;
-        info.task = task_name;
-        info.observation_dim = s.size(1);
-        info.action_dim = a.size(1);
-        info.dt = model->opt.timestep * task->frame_skip();
-        info.source = "hairl_import " + input;
-        writer.write(clock, info);
+        demos.task = task_name;
+        demos.observation_size = static_cast<int>(s.size(1));
+        demos.action_size = static_cast<int>(a.size(1));
       }
-      if (s.size(1) != task->observation_size(*model) ||
-          a.size(1) != model->nu) {
+      if (s.size(1) != demos.observation_size ||
+          a.size(1) != demos.action_size) {
         throw std::invalid_argument(where +
                                     " has other sizes than trajectory 0");
       }
-      // Option labels: one per step, or one more (a leading initial option).
-      const int64_t label_offset =
-          c.defined() ? (c.reshape({-1}).size(0) == length + 1 ? 1 : 0) : 0;
-      const torch::Tensor labels =
-          c.defined() ? c.reshape({-1}).to(torch::kLong) : torch::Tensor();
-      const double dt = model->opt.timestep * task->frame_skip();
-      double total = 0.0;
-      for (int64_t t = 0; t <= length; ++t) {
-        hairl::Observation obs;
-        obs.header.stamp = clock;
-        obs.episode = e + 1;
-        obs.step = static_cast<uint32_t>(t);
-        obs.episode_time = t * dt;
-        obs.reward = t == 0 ? 0.0 : r[t - 1].item<double>();
-        if (t < length) {
-          obs.observation = row(s, t);
-        } else {
-          // The files keep no final state: the terminal observation is empty.
-          obs.terminated = length < task->horizon();
-          obs.truncated = !obs.terminated;
-        }
-        for (double v : obs.observation) {
-          if (!std::isfinite(v))
-            throw std::invalid_argument(where + ": non-finite observation");
-        }
-        writer.write(clock, obs);
-        if (t < length) {
-          hairl::Action action;
-          action.header.stamp = clock;
-          action.action = row(a, t);
-          action.option =
-              labels.defined() ? labels[t + label_offset].item<int>() : -1;
-          writer.write(clock, action);
-          total += r[t].item<double>();
-        }
-        clock += ros::Duration(dt);
+      if (!s.isfinite().all().item<bool>()) {
+        throw std::invalid_argument(where + ": non-finite observation");
       }
-      returns.push_back(total);
+      hairl::DemoEpisode episode;
+      episode.observations.resize(length, demos.observation_size);
+      episode.actions.resize(length, demos.action_size);
+      episode.rewards.resize(length);
+      std::copy_n(s.contiguous().data_ptr<double>(), s.numel(),
+                  episode.observations.data());
+      std::copy_n(a.contiguous().data_ptr<double>(), a.numel(),
+                  episode.actions.data());
+      std::copy_n(r.contiguous().data_ptr<double>(), length,
+                  episode.rewards.data());
+      if (c.defined()) {
+        // One label per step, or one more (a leading initial option).
+        const torch::Tensor labels = c.reshape({-1}).to(torch::kLong);
+        const int64_t offset = labels.size(0) == length + 1 ? 1 : 0;
+        for (int64_t t = 0; t < length; ++t) {
+          episode.options.push_back(labels[t + offset].item<int>());
+        }
+      }
+      // The files keep no final state: an episode shorter than the horizon
+      // ended by termination.
+      episode.terminated = length < task->horizon();
+      returns.push_back(episode.total_reward());
       steps += length;
+      demos.episodes.push_back(std::move(episode));
     }
-    writer.close();
+    hairl::write_demo_bag(output, demos,
+                          model->opt.timestep * task->frame_skip(),
+                          "hairl_import " + input);
     double mean = 0, var = 0;
     for (double x : returns) mean += x / returns.size();
     for (double x : returns) var += (x - mean) * (x - mean) / returns.size();

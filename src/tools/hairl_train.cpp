@@ -31,7 +31,7 @@ int usage() {
   return 2;
 }
 
-void print(const hairl::TrainProgress& p) {
+void print(const hairl::TrainerProgress& p) {
   std::printf("iter %4d/%d  steps %9llu  %5.0f steps/s  train %7.1f",
               p.iteration, p.iterations,
               static_cast<unsigned long long>(p.env_steps), p.steps_per_second,

@@ -294,7 +294,7 @@ TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
     Trainer trainer(config, demos, HAIRL_MODEL_DIR, dir);
     std::atomic<bool> stop{false};
     int calls = 0;
-    run_training(trainer, stop, [&](const TrainProgress& p) {
+    run_training(trainer, stop, [&](const TrainerProgress& p) {
       ++calls;
       EXPECT_TRUE(std::isfinite(p.ppo.loss_low));
       if (algorithm(algo).imitation == "bc") {

@@ -106,7 +106,7 @@ struct TrainerConfig {
 TrainerConfig read_trainer_config(const Config& config);
 std::string trainer_config_to_yaml(const TrainerConfig& config);
 
-struct TrainProgress {
+struct TrainerProgress {
   int iteration = 0, iterations = 0;
   uint64_t env_steps = 0;
   double seconds = 0, steps_per_second = 0;
@@ -145,7 +145,7 @@ class Trainer {
 
   bool done() const;
   // One iteration; checkpoints when due and after the last iteration.
-  TrainProgress iterate();
+  TrainerProgress iterate();
   // Writes the state (resumable), the current policy and the curve.
   void checkpoint();
 
@@ -170,6 +170,6 @@ class Trainer {
 // Trains until done or until `stop` is set (then checkpoints), calling
 // `progress` after every iteration.
 void run_training(Trainer& trainer, const std::atomic<bool>& stop,
-                  const std::function<void(const TrainProgress&)>& progress);
+                  const std::function<void(const TrainerProgress&)>& progress);
 
 }  // namespace hairl

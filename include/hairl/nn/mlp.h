@@ -3,6 +3,7 @@
 
 #include <torch/nn/module.h>
 #include <torch/nn/modules/container/sequential.h>
+#include <torch/nn/modules/linear.h>
 
 #include <string>
 #include <vector>
@@ -15,9 +16,12 @@ class MlpImpl : public torch::nn::Module {
   MlpImpl(int inputs, const std::vector<int>& hidden, int outputs,
           const std::string& activation);
   torch::Tensor forward(const torch::Tensor& x);
+  // The last Linear layer, for output-specific initialisation.
+  torch::nn::Linear& output_layer() { return output_; }
 
  private:
   torch::nn::Sequential layers_;
+  torch::nn::Linear output_{nullptr};
 };
 TORCH_MODULE(Mlp);
 

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "hairl/nn/mlp.h"
+
 namespace hairl {
 
 struct PolicyConfig {
@@ -32,7 +34,7 @@ struct PolicyConfig {
   // "state": a log-std head on the state (the paper's low level);
   // "parameter": one learned log-std vector (the usual PPO expert).
   std::string log_std = "state";
-  double log_std_init = 0.0;  // "parameter" mode's initial value
+  double log_std_init = 0.0;  // the initial log-std (both modes)
   double log_std_min = -20.0;
   double log_std_max = 0.0;
   double mean_limit = 10.0;  // |mean| is clamped to this
@@ -106,8 +108,12 @@ class PolicyImpl : public torch::nn::Module {
   int actor_outputs() const {
     return config_.log_std == "state" ? 2 * action_size_ : action_size_;
   }
-  // A registered log-std vector in "parameter" mode, undefined otherwise.
-  torch::Tensor make_log_std_parameter();
+  // "parameter" mode: a registered log-std vector at log_std_init. "state"
+  // mode: the actor's log-std outputs start near log_std_init (their bias,
+  // with small weights), away from the clamp at log_std_max, whose zero
+  // gradient would otherwise hold a log-std that starts above it there for
+  // good; returns undefined.
+  torch::Tensor make_log_std(MlpImpl& actor);
 
   int observation_size_;
   int action_size_;

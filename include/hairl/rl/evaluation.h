@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "hairl/il/demonstrations.h"
 #include "hairl/nn/policy.h"
 #include "hairl/sim/env.h"
 
@@ -18,12 +19,16 @@ struct EpisodeStats {
   double max() const;
 };
 
-// Runs `episodes` whole episodes; episode i starts from Env seed
-// derive_seed(seed, i), so a result is reproducible and independent of the
-// training environments. Deterministic: argmax option and mean action.
-// Actions are clipped to the control range, as in training.
+// Runs `episodes` whole episodes side by side; episode i starts from Env
+// seed derive_seed(seed, i), so a result is reproducible and independent of
+// the training environments. Deterministic: argmax option and mean action;
+// otherwise sampled from a generator of its own, seeded by `seed` (a
+// training run's random stream is left alone). Actions are clipped to the
+// control range, as in training. With `record`, the episodes (observations,
+// the actions sent, options, rewards) are appended to it.
 EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                              std::shared_ptr<const Task> task, int episodes,
-                             uint64_t seed, bool deterministic);
+                             uint64_t seed, bool deterministic,
+                             std::vector<DemoEpisode>* record = nullptr);
 
 }  // namespace hairl

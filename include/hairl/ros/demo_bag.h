@@ -63,6 +63,13 @@ class DemoBagWriter {
   std::unique_ptr<rosbag::Bag> bag_;
 };
 
+// Writes whole episodes as a demonstration bag (demo_info, then each
+// episode's observations and actions, one tick of `dt` per step, and its
+// terminal observation, with its options when labelled), closing it
+// complete. `source` says who demonstrated. Throws DemoBagError.
+void write_demo_bag(const std::string& path, const Demonstrations& demos,
+                    double dt, const std::string& source);
+
 // What loading dropped, and why.
 struct DemoLoadReport {
   int episodes = 0;

@@ -1,0 +1,186 @@
+// rostest probe of trainer_node: a tiny train.launch run publishes its
+// progress and leaves its files; ~evaluate answers on the result; a second
+// ~train is refused while one runs; ~stop saves; a run whose process was
+// killed resumes from its saved iteration.
+#include <gtest/gtest.h>
+#include <hairl/Evaluate.h>
+#include <hairl/Train.h>
+#include <hairl/TrainProgress.h>
+#include <std_srvs/Trigger.h>
+#include <sys/stat.h>
+
+#include <fstream>
+#include <mutex>
+#include <vector>
+
+#include "../command.h"
+#include "hairl/ros/demo_bag.h"
+#include "ros_test_helpers.h"
+
+namespace {
+
+using hairl::test::wait_for;
+
+bool exists(const std::string& path) {
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0;
+}
+
+class Progress {
+ public:
+  Progress() {
+    ros::NodeHandle nh;
+    sub_ = nh.subscribe<hairl::TrainProgress>(
+        "/trainer_node/progress", 1000,
+        [this](const hairl::TrainProgress::ConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          messages_.push_back(*m);
+        });
+  }
+  std::vector<hairl::TrainProgress> of(const std::string& run) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<hairl::TrainProgress> out;
+    for (const auto& m : messages_) {
+      if (m.run_id == run) out.push_back(m);
+    }
+    return out;
+  }
+  bool done(const std::string& run) {
+    for (const auto& m : of(run)) {
+      if (m.done) return true;
+    }
+    return false;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<hairl::TrainProgress> messages_;
+  ros::Subscriber sub_;
+};
+
+Progress* progress = nullptr;
+std::string root, demos, config;
+
+hairl::Train::Response train(const std::string& output, bool resume,
+                             int iterations = 0) {
+  hairl::Train srv;
+  srv.request.output = output;
+  srv.request.resume = resume;
+  srv.request.iterations = iterations;
+  srv.request.seed = -1;
+  srv.request.demos = {demos};
+  EXPECT_TRUE(ros::service::call("/trainer_node/train", srv));
+  return srv.response;
+}
+
+TEST(TrainerNode, TheLaunchedRunPublishesProgressAndLeavesItsFiles) {
+  const std::string run = root + "/first";
+  ASSERT_TRUE(wait_for([&] { return progress->done(run); }, 200.0));
+  const auto messages = progress->of(run);
+  ASSERT_GE(messages.size(), 4u);  // 4 iterations, then done
+  EXPECT_EQ(messages.back().iteration, 4);
+  EXPECT_TRUE(messages.back().success) << messages.back().message;
+  EXPECT_NE(messages.back().message.find("policy.pt"), std::string::npos);
+  EXPECT_GT(messages.front().env_steps, 0u);
+  for (const char* file : {"/policy.pt", "/best.pt", "/state.pt",
+                           "/metrics.csv", "/curve.png", "/result.yaml"}) {
+    EXPECT_TRUE(exists(run + file)) << run + file;
+  }
+  std::ifstream csv(run + "/metrics.csv");
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 5);  // header and 4 iterations
+}
+
+TEST(TrainerNode, EvaluatesTheRunsPolicyAndRecordsABag) {
+  ASSERT_TRUE(wait_for([&] { return progress->done(root + "/first"); }, 200.0));
+  hairl::Evaluate srv;
+  srv.request.episodes = 2;
+  srv.request.deterministic = true;
+  srv.request.seed = 3;
+  srv.request.bag = root + "/evaluation.bag";
+  ASSERT_TRUE(ros::service::call("/trainer_node/evaluate", srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  ASSERT_EQ(srv.response.returns.size(), 2u);
+  EXPECT_GT(srv.response.lengths[0], 0);
+  EXPECT_LE(srv.response.min, srv.response.mean);
+  const hairl::Demonstrations recorded =
+      hairl::load_demo_bags({srv.request.bag}, "hopper");
+  ASSERT_EQ(recorded.episodes.size(), 2u);
+  EXPECT_EQ(recorded.episodes[0].length(), srv.response.lengths[0]);
+  EXPECT_NEAR(recorded.episodes[0].total_reward(), srv.response.returns[0],
+              1e-6);
+  // A damaged checkpoint gets a message naming it, and the node lives on.
+  const std::string bad = root + "/bad.pt";
+  std::ofstream(bad) << "not a checkpoint";
+  srv.request.checkpoint = bad;
+  srv.request.bag = "";
+  ASSERT_TRUE(ros::service::call("/trainer_node/evaluate", srv));
+  EXPECT_FALSE(srv.response.success);
+  EXPECT_NE(srv.response.message.find(bad), std::string::npos);
+}
+
+TEST(TrainerNode, RefusesASecondRunAndStopsAfterSaving) {
+  ASSERT_TRUE(wait_for([&] { return progress->done(root + "/first"); }, 200.0));
+  const std::string run = root + "/long";
+  const hairl::Train::Response first = train(run, false, 500);
+  ASSERT_TRUE(first.success) << first.message;
+  EXPECT_EQ(first.run_id, run);
+  const hairl::Train::Response second = train(root + "/other", false, 500);
+  EXPECT_FALSE(second.success);
+  EXPECT_NE(second.message.find("a run is going"), std::string::npos)
+      << second.message;
+  ASSERT_TRUE(wait_for([&] { return progress->of(run).size() >= 2; }, 60.0));
+  std_srvs::Trigger stop;
+  ASSERT_TRUE(ros::service::call("/trainer_node/stop", stop));
+  EXPECT_TRUE(stop.response.success);
+  ASSERT_TRUE(wait_for([&] { return progress->done(run); }, 60.0));
+  const hairl::TrainProgress last = progress->of(run).back();
+  EXPECT_TRUE(last.success) << last.message;
+  EXPECT_LT(last.iteration, 500);
+  EXPECT_NE(last.message.find("stopped"), std::string::npos);
+  EXPECT_TRUE(exists(run + "/state.pt"));
+}
+
+TEST(TrainerNode, ResumesARunWhoseProcessWasKilled) {
+  ASSERT_TRUE(wait_for([&] { return progress->done(root + "/long"); }, 200.0));
+  // hairl_train in its own process, SIGKILLed after its first checkpoint.
+  const std::string run = root + "/killed";
+  const hairl::test::CommandResult killed =
+      hairl::test::run_command("bash -c '" HAIRL_TRAIN_TOOL " " + config + " " +
+                               run + " --demos " + demos +
+                               " --iterations 500 > /dev/null 2>&1 & pid=$!; "
+                               "until [ -f " +
+                               run +
+                               "/state.pt ]; do sleep 0.05; done; sleep 1; "
+                               "kill -9 $pid; wait $pid; echo killed'");
+  ASSERT_NE(killed.output.find("killed"), std::string::npos) << killed.output;
+  const hairl::Train::Response resumed = train(run, true);
+  ASSERT_TRUE(resumed.success) << resumed.message;
+  const size_t from = resumed.message.find("from iteration ");
+  ASSERT_NE(from, std::string::npos) << resumed.message;
+  const int saved = std::stoi(resumed.message.substr(from + 15));
+  EXPECT_GE(saved, 2);
+  EXPECT_EQ(saved % 2, 0);  // checkpoints every 2 iterations
+  ASSERT_TRUE(wait_for([&] { return !progress->of(run).empty(); }, 60.0));
+  EXPECT_EQ(progress->of(run).front().iteration, saved + 1);
+  std_srvs::Trigger stop;
+  ros::service::call("/trainer_node/stop", stop);
+  ASSERT_TRUE(wait_for([&] { return progress->done(run); }, 60.0));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_trainer_node");
+  ros::NodeHandle pnh("~");
+  root = pnh.param<std::string>("root", "");
+  demos = pnh.param<std::string>("demos", "");
+  config = pnh.param<std::string>("config", "");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  Progress p;
+  progress = &p;
+  return RUN_ALL_TESTS();
+}
