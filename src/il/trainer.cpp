@@ -95,6 +95,7 @@ void TrainerConfig::validate() const {
           "learning rates must be positive");
   require(discriminator_weight_decay >= 0 && gradient_penalty >= 0,
           "discriminator_weight_decay and gradient_penalty must be >= 0");
+  require(bc_pretrain_epochs >= 0, "bc_pretrain_epochs must be >= 0");
   require(posterior_epochs >= 1 && bc_epochs >= 1 && bc_minibatch >= 1,
           "posterior_epochs, bc_epochs and bc_minibatch must be positive");
   require(eval_every >= 1 && eval_episodes >= 1 && checkpoint_every >= 1 &&
@@ -192,13 +193,14 @@ struct Trainer::State {
 
   void build();
   torch::Tensor demo_options(const torch::Tensor& normalized,
-                             TrainerProgress& p);
+                             const std::string& e_step, TrainerProgress& p);
   void train_discriminator(const Rollout& rollout,
                            const torch::Tensor& demo_normalized,
                            const torch::Tensor& labels, TrainerProgress& p);
   torch::Tensor imitation_rewards(const Rollout& rollout);
   torch::Tensor train_posterior(const Rollout& rollout, TrainerProgress& p);
-  void behaviour_cloning(TrainerProgress& p);
+  void behaviour_cloning(int epochs, torch::optim::Adam& optimizer,
+                         TrainerProgress& p);
   void save_state() const;
   void load_state(torch::serialize::InputArchive& archive);
 };
@@ -340,9 +342,22 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
         "the demonstrations hold a non-finite observation or action");
   }
   s.demo_actions = s.executed(s.demo_actions);
-  // Behaviour cloning never rolls out: the demos give the statistics.
-  if (s.algo.imitation == "bc")
+  // Behaviour cloning starts from the demos' statistics (pure BC never
+  // rolls out).
+  if (s.algo.imitation == "bc" || config.bc_pretrain_epochs > 0) {
     s.policy->update_normalizer(s.demo_observations);
+  }
+  if (s.algo.imitation != "bc" && config.bc_pretrain_epochs > 0) {
+    // A warm start: behaviour cloning (EM with Viterbi for options), one
+    // epoch per E-step.
+    std::vector<torch::Tensor> params = s.policy->high_level_parameters();
+    for (const auto& t : s.policy->low_level_parameters()) params.push_back(t);
+    torch::optim::Adam adam(params, torch::optim::AdamOptions(config.bc_lr));
+    TrainerProgress ignored;
+    for (int e = 0; e < config.bc_pretrain_epochs; ++e) {
+      s.behaviour_cloning(1, adam, ignored);
+    }
+  }
 
   std::filesystem::create_directories(output_dir);
   std::filesystem::remove(s.files.metrics);  // a fresh run's own log
@@ -416,6 +431,7 @@ double Trainer::demo_return() const { return s_->demo_return; }
 double Trainer::best_return() const { return s_->best_return; }
 
 torch::Tensor Trainer::State::demo_options(const torch::Tensor& normalized,
+                                           const std::string& e_step,
                                            TrainerProgress& p) {
   if (!algo.hierarchical) {
     return torch::zeros({normalized.size(0)}, torch::kLong);
@@ -423,7 +439,7 @@ torch::Tensor Trainer::State::demo_options(const torch::Tensor& normalized,
   if (demo_labels.defined()) return demo_labels;  // annotated: no E-step
   const auto start = Clock::now();
   torch::Tensor labels =
-      config.e_step == "viterbi"
+      e_step == "viterbi"
           ? viterbi_options(*policy, normalized, demo_actions, demo_segments)
           : posterior->sample(normalized, demo_segments);
   p.time_e_step += since(start);
@@ -560,9 +576,13 @@ torch::Tensor Trainer::State::train_posterior(const Rollout& rollout,
   return bonus;
 }
 
-void Trainer::State::behaviour_cloning(TrainerProgress& p) {
+void Trainer::State::behaviour_cloning(int epochs,
+                                       torch::optim::Adam& optimizer,
+                                       TrainerProgress& p) {
   const torch::Tensor normalized = policy->normalize(demo_observations);
-  const torch::Tensor labels = demo_options(normalized, p);
+  // Before the posterior has seen a rollout only Viterbi can label.
+  const torch::Tensor labels = demo_options(
+      normalized, algo.imitation == "bc" ? config.e_step : "viterbi", p);
   const torch::Tensor prev =
       previous_options(labels, demo_segments, policy->initial_option());
   const auto start = Clock::now();
@@ -570,7 +590,7 @@ void Trainer::State::behaviour_cloning(TrainerProgress& p) {
   policy->train();
   double loss_sum = 0;
   int batches = 0;
-  for (int epoch = 0; epoch < config.bc_epochs; ++epoch) {
+  for (int epoch = 0; epoch < epochs; ++epoch) {
     const torch::Tensor order = torch::randperm(rows, torch::kLong);
     for (int64_t first = 0; first < rows; first += config.bc_minibatch) {
       const torch::Tensor idx = order.narrow(
@@ -579,10 +599,10 @@ void Trainer::State::behaviour_cloning(TrainerProgress& p) {
           *policy, normalized.index_select(0, idx), prev.index_select(0, idx),
           labels.index_select(0, idx), demo_actions.index_select(0, idx));
       const torch::Tensor loss = -(ev.log_prob_high + ev.log_prob_low).mean();
-      bc_optimizer->zero_grad();
+      optimizer.zero_grad();
       loss.backward();
-      bc_optimizer->step();
-      if (epoch + 1 == config.bc_epochs) {
+      optimizer.step();
+      if (epoch + 1 == epochs) {
         loss_sum += loss.item<double>();
         ++batches;
       }
@@ -604,7 +624,7 @@ TrainerProgress Trainer::iterate() {
       static_cast<double>(s.iteration) / s.config.iterations;
   const PpoConfig& ppo = s.config.ppo;
   if (s.algo.imitation == "bc") {
-    s.behaviour_cloning(p);
+    s.behaviour_cloning(s.config.bc_epochs, *s.bc_optimizer, p);
   } else {
     auto phase = Clock::now();
     const Rollout rollout = s.collector->collect(
@@ -618,7 +638,8 @@ TrainerProgress Trainer::iterate() {
     }
     if (s.iteration % s.config.discriminator_every == 0) {
       const torch::Tensor normalized = s.policy->normalize(s.demo_observations);
-      const torch::Tensor labels = s.demo_options(normalized, p);
+      const torch::Tensor labels =
+          s.demo_options(normalized, s.config.e_step, p);
       phase = Clock::now();
       s.train_discriminator(rollout, normalized, labels, p);
       p.time_discriminator = since(phase);

@@ -100,6 +100,14 @@ GaussianParams PolicyImpl::gaussian_head(
     params.log_std = log_std_parameter.expand_as(actor_output);
   }
   params.mean = params.mean.clamp(-config_.mean_limit, config_.mean_limit);
+  if (config_.log_std == "state") {
+    // A soft upper bound: a hard clamp has zero gradient above it, and a
+    // head output that drifts there would hold the std at its maximum for
+    // good (measured: PPO on a flat learned reward parks it there).
+    params.log_std =
+        config_.log_std_max -
+        torch::nn::functional::softplus(config_.log_std_max - params.log_std);
+  }
   params.log_std =
       params.log_std.clamp(config_.log_std_min, config_.log_std_max);
   return params;

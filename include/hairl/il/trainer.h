@@ -61,6 +61,8 @@ struct TrainerConfig {
   int bc_epochs = 10;
   int bc_minibatch = 256;
   double bc_lr = 1e-3;
+  // Behaviour-cloning epochs before adversarial training (a warm start).
+  int bc_pretrain_epochs = 0;
   int eval_every = 5;
   int eval_episodes = 8;
   int checkpoint_every = 10;
@@ -93,6 +95,7 @@ struct TrainerConfig {
     v("bc_epochs", bc_epochs);
     v("bc_minibatch", bc_minibatch);
     v("bc_lr", bc_lr);
+    v("bc_pretrain_epochs", bc_pretrain_epochs);
     v("eval_every", eval_every);
     v("eval_episodes", eval_episodes);
     v("checkpoint_every", checkpoint_every);
