@@ -49,6 +49,7 @@ add_library(hairl_core
   src/sim/model.cpp
   src/sim/tasks/ant.cpp
   src/sim/tasks/hopper.cpp
+  src/sim/tasks/patrol.cpp
   src/sim/tasks/planar_walker.cpp
   src/sim/tasks/tasks.cpp
   src/sim/tasks/walker2d.cpp)

@@ -200,7 +200,7 @@ struct Trainer::State {
   torch::Tensor imitation_rewards(const Rollout& rollout);
   torch::Tensor train_posterior(const Rollout& rollout, TrainerProgress& p);
   void behaviour_cloning(int epochs, torch::optim::Adam& optimizer,
-                         TrainerProgress& p);
+                         const std::string& e_step, TrainerProgress& p);
   void save_state() const;
   void load_state(torch::serialize::InputArchive& archive);
 };
@@ -354,8 +354,9 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
     for (const auto& t : s.policy->low_level_parameters()) params.push_back(t);
     torch::optim::Adam adam(params, torch::optim::AdamOptions(config.bc_lr));
     TrainerProgress ignored;
+    // Before the posterior has seen a rollout only Viterbi can label.
     for (int e = 0; e < config.bc_pretrain_epochs; ++e) {
-      s.behaviour_cloning(1, adam, ignored);
+      s.behaviour_cloning(1, adam, "viterbi", ignored);
     }
   }
 
@@ -425,6 +426,35 @@ EpisodeStats Trainer::report(int episodes) const {
         << "\npolicy: " << s.files.policy << "\n";
   });
   return stats;
+}
+
+std::vector<std::vector<int64_t>> Trainer::infer_options(
+    const Demonstrations& demos) const {
+  const State& s = *s_;
+  if (demos.observation_size != s.policy->observation_size() ||
+      demos.action_size != s.policy->action_size()) {
+    throw std::invalid_argument(
+        "infer_options: the demonstrations have other sizes than the policy");
+  }
+  std::vector<std::vector<int64_t>> labels;
+  for (const DemoEpisode& e : demos.episodes) {
+    const int64_t length = e.length();
+    const torch::Tensor obs =
+        torch::from_blob(const_cast<double*>(e.observations.data()),
+                         {length, demos.observation_size}, torch::kDouble);
+    const torch::Tensor actions =
+        torch::from_blob(const_cast<double*>(e.actions.data()),
+                         {length, demos.action_size}, torch::kDouble)
+            .to(torch::kFloat);
+    Segments one;
+    one.starts = {0};
+    one.lengths = {length};
+    const torch::Tensor options = viterbi_options(
+        *s.policy, s.policy->normalize(obs), s.executed(actions), one);
+    labels.emplace_back(options.data_ptr<int64_t>(),
+                        options.data_ptr<int64_t>() + length);
+  }
+  return labels;
 }
 
 double Trainer::demo_return() const { return s_->demo_return; }
@@ -578,11 +608,10 @@ torch::Tensor Trainer::State::train_posterior(const Rollout& rollout,
 
 void Trainer::State::behaviour_cloning(int epochs,
                                        torch::optim::Adam& optimizer,
+                                       const std::string& e_step,
                                        TrainerProgress& p) {
   const torch::Tensor normalized = policy->normalize(demo_observations);
-  // Before the posterior has seen a rollout only Viterbi can label.
-  const torch::Tensor labels = demo_options(
-      normalized, algo.imitation == "bc" ? config.e_step : "viterbi", p);
+  const torch::Tensor labels = demo_options(normalized, e_step, p);
   const torch::Tensor prev =
       previous_options(labels, demo_segments, policy->initial_option());
   const auto start = Clock::now();
@@ -624,7 +653,8 @@ TrainerProgress Trainer::iterate() {
       static_cast<double>(s.iteration) / s.config.iterations;
   const PpoConfig& ppo = s.config.ppo;
   if (s.algo.imitation == "bc") {
-    s.behaviour_cloning(s.config.bc_epochs, *s.bc_optimizer, p);
+    s.behaviour_cloning(s.config.bc_epochs, *s.bc_optimizer, s.config.e_step,
+                        p);
   } else {
     auto phase = Clock::now();
     const Rollout rollout = s.collector->collect(

@@ -363,6 +363,65 @@ TEST(Trainer, ResumesAKilledRunToTheSameResult) {
                std::invalid_argument);
 }
 
+// The patrol task's scripted expert, with its true sub-behaviours.
+Demonstrations patrol_demos(int episodes, uint64_t seed,
+                            std::vector<int64_t>* truth) {
+  const test::TaskFixture f = test::load_task("patrol");
+  Env env(f.model, f.task, seed);
+  Demonstrations demos;
+  demos.task = "patrol";
+  demos.observation_size = 1;
+  demos.action_size = 1;
+  for (int e = 0; e < episodes; ++e) {
+    env.reset();
+    int option = env.observation()[0] < 0 ? 1 : 0;  // towards the far end
+    DemoEpisode episode;
+    episode.observations.resize(f.task->horizon(), 1);
+    episode.actions.resize(f.task->horizon(), 1);
+    episode.rewards.resize(f.task->horizon());
+    for (int t = 0; t < f.task->horizon(); ++t) {
+      Eigen::VectorXd action(1);
+      option =
+          patrol_expert_action(env.observation().data(), option, action.data());
+      episode.observations.row(t) = env.observation();
+      episode.actions.row(t) = action;
+      truth->push_back(option);
+      episode.rewards[t] = env.step(action).reward;
+    }
+    demos.episodes.push_back(std::move(episode));
+  }
+  return demos;
+}
+
+// Annotated demos skip the E-step; the policy learned from them must then
+// find the same segments in the demos by itself (Viterbi), or its options
+// mean nothing.
+TEST(Trainer, LearnsOptionsThatRecoverAnnotatedSubBehaviours) {
+  std::vector<int64_t> truth;
+  Demonstrations demos = patrol_demos(4, 11, &truth);
+  size_t step = 0;
+  for (DemoEpisode& e : demos.episodes) {
+    for (int t = 0; t < e.length(); ++t) e.options.push_back(truth[step++]);
+  }
+  TrainerConfig config = tiny_config("hairl");
+  config.task = "patrol";
+  config.policy.options = 2;
+  config.iterations = 2;
+  config.ppo.envs = 4;
+  config.ppo.steps = 100;
+  config.bc_pretrain_epochs = 40;
+  Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("patrol"));
+  std::atomic<bool> stop{false};
+  run_training(trainer, stop, nullptr);
+  for (DemoEpisode& e : demos.episodes) e.options.clear();
+  std::vector<int64_t> found;
+  for (const auto& episode : trainer.infer_options(demos)) {
+    found.insert(found.end(), episode.begin(), episode.end());
+  }
+  // Demo seeds 11-14: 1.000 each.
+  EXPECT_GT(label_agreement(found, truth, 2), 0.9);
+}
+
 TEST(Trainer, RefusesADamagedState) {
   const std::string dir = fresh_dir("damaged");
   std::filesystem::create_directories(dir);

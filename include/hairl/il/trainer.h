@@ -161,6 +161,11 @@ class Trainer {
   // The final report: evaluate(episodes, true), written to result.yaml
   // with the run's figures.
   EpisodeStats report(int episodes) const;
+  // The options the current policy sees in `demos` (Viterbi), one label
+  // per step of each episode. Throws std::invalid_argument for demos of
+  // other sizes.
+  std::vector<std::vector<int64_t>> infer_options(
+      const Demonstrations& demos) const;
   double demo_return() const;  // NaN when the demos have no rewards
   double best_return() const;  // of the periodic evaluations
 

@@ -57,7 +57,13 @@ struct TaskOptions {
   bool contact_forces = false;
 };
 
-// The tasks this package knows, by name ("hopper", "walker2d", "ant").
+// The synthetic option task's scripted expert: the action for
+// `observation` under sub-behaviour `option` (0: push right, 1: push left),
+// switching at the rail's ends; returns the sub-behaviour it followed.
+int patrol_expert_action(const double* observation, int option, double* action);
+
+// The tasks this package knows, by name ("hopper", "walker2d", "ant",
+// "patrol").
 // Throws std::invalid_argument naming the known tasks for any other name.
 std::unique_ptr<Task> make_task(const std::string& name,
                                 const TaskOptions& options = {});

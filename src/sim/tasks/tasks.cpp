@@ -14,6 +14,7 @@ const std::map<std::string, Factory>& registry() {
   static const std::map<std::string, Factory> factories = {
       {"ant", make_ant},
       {"hopper", make_hopper},
+      {"patrol", make_patrol},
       {"walker2d", make_walker2d},
   };
   return factories;

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# The paper's Table I rebuilt by hairl (not CI; many hours): H-AIRL,
+# Option-AIRL, H-GAIL, Option-GAIL, GAIL and BC on Hopper (1,000 demo steps)
+# and Walker2d (5,000), 3 seeds each, 2,000 iterations, from the shipped
+# demos; plus H-AIRL on Hopper from the H-AIRL authors' own demonstrations
+# when ../shared/reference/hierairl/ is there.
+#
+# Every process ends with the session that started it, so the script picks
+# up where it stopped: finished runs (result.yaml) are skipped, unfinished
+# ones resume from their last checkpoint. Two single-threaded runs go at once
+# on the 2 cores. Each finished run appends one row to
+# bench/results/table1.csv; bench/table1_summary.py turns it into the
+# README's table.
+#
+#   bash bench/table1.sh                          # everything
+#   TASKS=hopper ALGOS=hairl SEEDS="0 1 2" bash bench/table1.sh
+#   ITERATIONS=50 bash bench/table1.sh            # a quick look
+set -euo pipefail
+source "$(dirname "$0")/../scripts/env.sh"
+out="$repo/bench/results/table1"
+csv="$repo/bench/results/table1.csv"
+mkdir -p "$out"
+[ -f "$csv" ] || echo "task,demos,algo,seed,iterations,env_steps,seconds,demo_return,final_mean,final_std,final_min,final_max,best_eval_return" > "$csv"
+tool="$ws/devel/lib/hairl/hairl_train"
+declare -A demo_steps=([hopper]=1000 [walker2d]=5000)
+
+# One run: NAME TASK ALGO SEED DEMO_BAG.
+run() {
+  local name=$1 task=$2 algo=$3 seed=$4 bag=$5 dir="$out/$1"
+  if [ -f "$dir/result.yaml" ]; then echo "skip $name (done)"; return; fi
+  if [ -f "$dir/state.pt" ]; then
+    echo "resume $name"
+    "$tool" --resume "$dir" >> "$dir.log" 2>&1 || { echo "$name failed: $dir.log"; return; }
+  else
+    echo "start $name"
+    rm -rf "$dir"
+    "$tool" "$repo/config/hairl.yaml" "$dir" --demos "$bag" --task "$task" \
+      --algo "$algo" --seed "$seed" --demo-steps "${demo_steps[$task]}" \
+      ${ITERATIONS:+--iterations $ITERATIONS} > "$dir.log" 2>&1 || { echo "$name failed: $dir.log"; return; }
+  fi
+  [ -f "$dir/result.yaml" ] || return 0  # stopped: resumes next time
+  local -A r
+  while IFS=': ' read -r key value; do r[$key]=$value; done < "$dir/result.yaml"
+  echo "$task,$(basename "$bag" .bag),$algo,$seed,${r[iterations]},${r[env_steps]},${r[seconds]},${r[demo_return]},${r[final_mean]},${r[final_std]},${r[final_min]},${r[final_max]},${r[best_eval_return]}" >> "$csv"
+  echo "done $name: ${r[final_mean]} +- ${r[final_std]} (demos ${r[demo_return]})"
+}
+export -f run
+export out csv tool repo
+export demo_steps_hopper=${demo_steps[hopper]} demo_steps_walker2d=${demo_steps[walker2d]}
+
+jobs=()
+reference="$repo/../shared/reference/hierairl/Hopper-v2_sample.torch"
+if [ -f "$reference" ] && [[ " ${ALGOS:-hairl} " == *" hairl "* ]]; then
+  bag="$out/reference_hopper.bag"
+  [ -f "$bag" ] || hairl_import "$reference" "$bag" --task hopper > /dev/null
+  for seed in ${SEEDS:-0 1 2}; do
+    jobs+=("hopper_reference_hairl_s$seed hopper hairl $seed $bag")
+  done
+fi
+for task in ${TASKS:-hopper walker2d}; do
+  for algo in ${ALGOS:-hairl option_airl hgail option_gail gail bc}; do
+    for seed in ${SEEDS:-0 1 2}; do
+      jobs+=("${task}_${algo}_s$seed $task $algo $seed $repo/data/demos/$task.bag")
+    done
+  done
+done
+printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c \
+  'declare -A demo_steps=([hopper]=$demo_steps_hopper [walker2d]=$demo_steps_walker2d); run "$@"' _
+python3 "$repo/bench/table1_summary.py" "$csv"

@@ -1,0 +1,33 @@
+#!/usr/bin/env python3
+"""Table I from bench/results/table1.csv: final deterministic return,
+mean +- std over seeds, per task, demo source and algorithm (markdown)."""
+import csv
+import statistics
+import sys
+from collections import defaultdict
+
+rows = list(csv.DictReader(open(sys.argv[1] if len(sys.argv) > 1 else
+                                "bench/results/table1.csv")))
+runs = defaultdict(list)
+demos = {}
+for r in rows:
+    key = (r["task"], r["demos"])
+    runs[key + (r["algo"],)].append(float(r["final_mean"]))
+    demos[key] = float(r["demo_return"])
+algos = ["hairl", "option_airl", "hgail", "option_gail", "gail", "airl", "bc",
+         "hbc"]
+present = [a for a in algos if any(k[2] == a for k in runs)]
+print("| task (demos) | demos | " + " | ".join(present) + " |")
+print("| --- | --- | " + " | ".join("---" for _ in present) + " |")
+for key in sorted(demos):
+    cells = []
+    for a in present:
+        v = runs.get(key + (a,), [])
+        if not v:
+            cells.append("")
+        elif len(v) == 1:
+            cells.append(f"{v[0]:.1f} (1 seed)")
+        else:
+            cells.append(f"{statistics.mean(v):.1f} +- {statistics.pstdev(v):.1f}"
+                         + ("" if len(v) == 3 else f" ({len(v)} seeds)"))
+    print(f"| {key[0]} ({key[1]}) | {demos[key]:.1f} | " + " | ".join(cells) + " |")
