@@ -16,9 +16,6 @@ DemoBagWriter::DemoBagWriter(const std::string& path)
     : path_(path), bag_(std::make_unique<rosbag::Bag>()) {
   try {
     bag_->open(path_ + ".active", rosbag::bagmode::Write);
-    // Demos are recorded once and shipped or copied often: BZ2 makes them
-    // about 3x smaller, and rosbag reads it transparently.
-    bag_->setCompression(rosbag::compression::BZ2);
   } catch (const rosbag::BagException& e) {
     throw DemoBagError("cannot write bag '" + path_ + ".active': " + e.what());
   }
