@@ -28,6 +28,9 @@ di_entropy: 1.0e-4        # high-level entropy bonus with directed information (
 # Hopper: training episodes shrank from 16 to 6 steps in 30 iterations);
 # d's positive reward keeps it alive. Use logit on tasks without termination.
 airl_reward: d
+# tau in D = exp f / (exp f + pi^tau), so AIRL's reward is f - tau log pi:
+# the weight of the policy's own entropy (the paper and reference: 1).
+airl_temperature: 1.0
 discriminator_every: 3    # iterations between discriminator updates (reference 3)
 discriminator_epochs: 10  # reference 10
 discriminator_minibatch: 256

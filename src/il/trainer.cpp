@@ -86,6 +86,7 @@ void TrainerConfig::validate() const {
           "e_step is '" + e_step + "'; expected 'viterbi' or 'posterior'");
   require(airl_reward == "logit" || airl_reward == "d",
           "airl_reward is '" + airl_reward + "'; expected 'logit' or 'd'");
+  require(airl_temperature > 0, "airl_temperature must be positive");
   require(il_weight >= 0 && di_weight >= 0 && di_entropy >= 0,
           "il_weight, di_weight and di_entropy must be >= 0");
   require(discriminator_every >= 1 && discriminator_epochs >= 1 &&
@@ -489,8 +490,10 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
     torch::NoGradGuard no_grad;
     const PolicyEvaluation ev = hairl::evaluate(
         *policy, demo_normalized, demo_prev, labels, demo_actions);
-    demo_log_pi = ev.log_prob_high + ev.log_prob_low;
-    policy_log_pi = rollout.log_prob_high + rollout.log_prob_low;
+    demo_log_pi =
+        config.airl_temperature * (ev.log_prob_high + ev.log_prob_low);
+    policy_log_pi = config.airl_temperature *
+                    (rollout.log_prob_high + rollout.log_prob_low);
   }
   const int64_t policy_rows = rollout.observations.size(0);
   const int64_t demo_rows = demo_normalized.size(0);
@@ -577,7 +580,8 @@ torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
   if (algo.imitation == "gail") return -log_one_minus_d(f);
   // logit(D) = f - log pi = log D - log(1 - D), the paper's AIRL reward.
   const torch::Tensor logit =
-      f - (rollout.log_prob_high + rollout.log_prob_low);
+      f -
+      config.airl_temperature * (rollout.log_prob_high + rollout.log_prob_low);
   return config.airl_reward == "logit" ? logit : torch::sigmoid(logit);
 }
 

@@ -50,6 +50,9 @@ struct TrainerConfig {
   double di_weight = 1e-4;         // alpha_1: the posterior bonus's weight
   double di_entropy = 1e-4;        // the high level's entropy bonus (with DI)
   std::string airl_reward = "d";   // d | logit (see config/hairl.yaml)
+  // tau in D = exp f / (exp f + pi^tau): the weight of the policy's
+  // entropy in AIRL's reward f - tau log pi (the paper: 1).
+  double airl_temperature = 1.0;
   int discriminator_every = 3;
   int discriminator_epochs = 10;
   int discriminator_minibatch = 256;
@@ -84,6 +87,7 @@ struct TrainerConfig {
     v("di_weight", di_weight);
     v("di_entropy", di_entropy);
     v("airl_reward", airl_reward);
+    v("airl_temperature", airl_temperature);
     v("discriminator_every", discriminator_every);
     v("discriminator_epochs", discriminator_epochs);
     v("discriminator_minibatch", discriminator_minibatch);
