@@ -88,6 +88,23 @@ torch::Tensor viterbi_options(PolicyImpl& policy,
   return options;
 }
 
+torch::Tensor nearest_mean_options(PolicyImpl& policy,
+                                   const torch::Tensor& normalized,
+                                   const torch::Tensor& actions) {
+  torch::NoGradGuard no_grad;
+  const bool was_training = policy.is_training();
+  policy.eval();
+  const int64_t rows = normalized.size(0);
+  const int n = policy.num_options();
+  const torch::Tensor option = torch::arange(n, torch::kLong).repeat({rows});
+  const GaussianParams gaussian =
+      policy.action_distribution(normalized.repeat_interleave(n, 0), option);
+  const torch::Tensor distance =
+      (actions.repeat_interleave(n, 0) - gaussian.mean).pow(2).sum(-1);
+  if (was_training) policy.train();
+  return distance.view({rows, n}).argmin(-1);
+}
+
 double label_agreement(const std::vector<int64_t>& predicted,
                        const std::vector<int64_t>& truth, int options) {
   if (predicted.size() != truth.size()) {

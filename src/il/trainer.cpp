@@ -29,6 +29,8 @@ constexpr uint64_t kEnvStream = 1;
 constexpr uint64_t kDemoStream = 2;
 constexpr uint64_t kSelectionSeedStream = 1000;  // periodic evaluation
 constexpr uint64_t kReportSeedStream = 2000;     // evaluate() on request
+// Hard-EM rounds that label by the nearest option mean (see estep.h).
+constexpr int kNearestMeanRounds = 10;
 
 const std::vector<Algorithm>& algorithms() {
   static const std::vector<Algorithm> known = {
@@ -355,9 +357,12 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
     for (const auto& t : s.policy->low_level_parameters()) params.push_back(t);
     torch::optim::Adam adam(params, torch::optim::AdamOptions(config.bc_lr));
     TrainerProgress ignored;
-    // Before the posterior has seen a rollout only Viterbi can label.
+    // Before the posterior has seen a rollout only Viterbi can label; the
+    // first rounds label k-means-like, so that the options split.
     for (int e = 0; e < config.bc_pretrain_epochs; ++e) {
-      s.behaviour_cloning(1, adam, "viterbi", ignored);
+      s.behaviour_cloning(1, adam,
+                          e < kNearestMeanRounds ? "nearest_mean" : "viterbi",
+                          ignored);
     }
   }
 
@@ -469,10 +474,14 @@ torch::Tensor Trainer::State::demo_options(const torch::Tensor& normalized,
   }
   if (demo_labels.defined()) return demo_labels;  // annotated: no E-step
   const auto start = Clock::now();
-  torch::Tensor labels =
-      e_step == "viterbi"
-          ? viterbi_options(*policy, normalized, demo_actions, demo_segments)
-          : posterior->sample(normalized, demo_segments);
+  torch::Tensor labels;
+  if (e_step == "nearest_mean") {
+    labels = nearest_mean_options(*policy, normalized, demo_actions);
+  } else if (e_step == "viterbi") {
+    labels = viterbi_options(*policy, normalized, demo_actions, demo_segments);
+  } else {
+    labels = posterior->sample(normalized, demo_segments);
+  }
   p.time_e_step += since(start);
   return labels;
 }

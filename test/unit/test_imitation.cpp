@@ -422,6 +422,32 @@ TEST(Trainer, LearnsOptionsThatRecoverAnnotatedSubBehaviours) {
   EXPECT_GT(label_agreement(found, truth, 2), 0.9);
 }
 
+// Unlabelled demos: EM (the behaviour-cloning warm start, labelling first by
+// the nearest option mean, then by Viterbi) must find the expert's two
+// sub-behaviours, and the trained policy must see them in the demos.
+TEST(Trainer, FindsTheSubBehavioursOfUnlabelledDemos) {
+  std::vector<int64_t> truth;
+  const Demonstrations demos = patrol_demos(4, 11, &truth);
+  TrainerConfig config = tiny_config("hairl");
+  config.task = "patrol";
+  config.policy.options = 2;
+  config.iterations = 2;
+  config.ppo.envs = 4;
+  config.ppo.steps = 100;
+  config.bc_pretrain_epochs = 60;
+  config.seed = 1;
+  Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("patrol_em"));
+  std::atomic<bool> stop{false};
+  run_training(trainer, stop, nullptr);
+  std::vector<int64_t> found;
+  for (const auto& episode : trainer.infer_options(demos)) {
+    found.insert(found.end(), episode.begin(), episode.end());
+  }
+  // Demo seeds 11-16 with run seeds 1-6: 1.000 each. Without the
+  // nearest-mean rounds EM collapses to one option: 0.50 to 0.53.
+  EXPECT_GT(label_agreement(found, truth, 2), 0.9);
+}
+
 TEST(Trainer, RefusesADamagedState) {
   const std::string dir = fresh_dir("damaged");
   std::filesystem::create_directories(dir);

@@ -39,6 +39,13 @@ torch::Tensor viterbi_options(PolicyImpl& policy,
                               const torch::Tensor& actions,
                               const Segments& segments);
 
+// Each step's option whose low-level mean is nearest its action, as k-means
+// assigns points: the first E-steps of hard EM from an untrained policy,
+// where the learned variances would let one option take all the data.
+torch::Tensor nearest_mean_options(PolicyImpl& policy,
+                                   const torch::Tensor& normalized,
+                                   const torch::Tensor& actions);
+
 // The fraction of steps where `predicted` equals `truth` after the best
 // renaming of the predicted options (labels are arbitrary up to a
 // permutation). Both in 0..options-1, the same length.
