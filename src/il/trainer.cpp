@@ -666,8 +666,10 @@ TrainerProgress Trainer::iterate() {
       static_cast<double>(s.iteration) / s.config.iterations;
   const PpoConfig& ppo = s.config.ppo;
   if (s.algo.imitation == "bc") {
-    s.behaviour_cloning(s.config.bc_epochs, *s.bc_optimizer, s.config.e_step,
-                        p);
+    // The first rounds label by the nearest option mean (see estep.h).
+    s.behaviour_cloning(
+        s.config.bc_epochs, *s.bc_optimizer,
+        s.iteration < kNearestMeanRounds ? "nearest_mean" : s.config.e_step, p);
   } else {
     auto phase = Clock::now();
     const Rollout rollout = s.collector->collect(
