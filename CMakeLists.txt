@@ -131,6 +131,10 @@ add_dependencies(trainer_node ${PROJECT_NAME}_generate_messages_cpp)
 # Benchmarks (make bench).
 add_executable(hairl_bench src/tools/hairl_bench.cpp)
 target_link_libraries(hairl_bench hairl_core)
+add_executable(hairl_bench_options src/tools/hairl_bench_options.cpp)
+target_link_libraries(hairl_bench_options hairl_learning)
+target_compile_definitions(hairl_bench_options PRIVATE
+  HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 add_executable(hairl_bench_policy src/tools/hairl_bench_policy.cpp)
 target_link_libraries(hairl_bench_policy hairl_learning)
 add_executable(hairl_bench_ros src/tools/hairl_bench_ros.cpp)
@@ -164,7 +168,7 @@ add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 
 install(TARGETS hairl_core hairl_learning hairl_ros hairl_bench_demos demo_recorder trainer_node
   sim_node policy_node hairl_bench
-  hairl_bench_policy hairl_bench_ros sim_demo train_expert hairl_train
+  hairl_bench_options hairl_bench_policy hairl_bench_ros sim_demo train_expert hairl_train
   watch_episodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
