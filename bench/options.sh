@@ -11,8 +11,9 @@ set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-sed 's/^  options: 4 /  options: 2 /' "$repo/config/hairl.yaml" > "$tmp/cold.yaml"
-sed 's/^bc_pretrain_epochs: 0 /bc_pretrain_epochs: 60 /' "$tmp/cold.yaml" > "$tmp/warm.yaml"
+sed 's/^  options: 4 /  options: 2 /' "$repo/config/hairl.yaml" > "$tmp/base.yaml"
+sed 's/^bc_pretrain_epochs: [0-9]*/bc_pretrain_epochs: 0/' "$tmp/base.yaml" > "$tmp/cold.yaml"
+sed 's/^bc_pretrain_epochs: [0-9]*/bc_pretrain_epochs: 60/' "$tmp/base.yaml" > "$tmp/warm.yaml"
 for seed in ${SEEDS:-0 1 2}; do
   for start in cold warm; do
     "$ws/devel/lib/hairl/hairl_bench_options" "$tmp/$start.yaml" "$tmp/${start}_$seed" \

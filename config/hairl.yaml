@@ -42,7 +42,7 @@ posterior_lr: 1.0e-3
 bc_epochs: 10             # behaviour cloning: passes over the demos per iteration
 bc_minibatch: 256
 bc_lr: 1.0e-3
-bc_pretrain_epochs: 0     # behaviour-cloning epochs before adversarial training (EM for options: 10 rounds labelling by the nearest option mean, as k-means, then Viterbi); 0: none, as the paper
+bc_pretrain_epochs: 20    # behaviour-cloning epochs before adversarial training (EM for options: 10 rounds labelling by the nearest option mean, as k-means, then Viterbi); 0: none, as the paper. Measured on Hopper seed 1: without, stuck standing (~1,040) for 220 iterations; with 20, 2,604 at iteration 20 and 2,872 at 220
 eval_every: 5             # iterations between evaluations (reference 5)
 eval_episodes: 8          # deterministic episodes per evaluation (reference 8)
 checkpoint_every: 10      # iterations between resumable checkpoints
