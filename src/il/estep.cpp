@@ -8,6 +8,18 @@
 
 namespace hairl {
 
+namespace {
+// pi_phi(. | s, c) for every row and every option c, rows repeated N times
+// (row r's option c is row r * N + c). Called without gradient, in eval mode.
+GaussianParams every_option(PolicyImpl& policy,
+                            const torch::Tensor& normalized) {
+  const int n = policy.num_options();
+  const torch::Tensor option =
+      torch::arange(n, torch::kLong).repeat({normalized.size(0)});
+  return policy.action_distribution(normalized.repeat_interleave(n, 0), option);
+}
+}  // namespace
+
 OptionLikelihoods option_likelihoods(PolicyImpl& policy,
                                      const torch::Tensor& normalized,
                                      const torch::Tensor& actions) {
@@ -24,10 +36,8 @@ OptionLikelihoods option_likelihoods(PolicyImpl& policy,
           policy.option_logits(normalized.repeat_interleave(n + 1, 0), prev),
           -1)
           .view({rows, n + 1, n});
-  const torch::Tensor option = torch::arange(n, torch::kLong).repeat({rows});
-  const GaussianParams gaussian =
-      policy.action_distribution(normalized.repeat_interleave(n, 0), option);
-  out.log_low = gaussian_log_prob(gaussian, actions.repeat_interleave(n, 0))
+  out.log_low = gaussian_log_prob(every_option(policy, normalized),
+                                  actions.repeat_interleave(n, 0))
                     .view({rows, n});
   if (was_training) policy.train();
   return out;
@@ -96,11 +106,10 @@ torch::Tensor nearest_mean_options(PolicyImpl& policy,
   policy.eval();
   const int64_t rows = normalized.size(0);
   const int n = policy.num_options();
-  const torch::Tensor option = torch::arange(n, torch::kLong).repeat({rows});
-  const GaussianParams gaussian =
-      policy.action_distribution(normalized.repeat_interleave(n, 0), option);
   const torch::Tensor distance =
-      (actions.repeat_interleave(n, 0) - gaussian.mean).pow(2).sum(-1);
+      (actions.repeat_interleave(n, 0) - every_option(policy, normalized).mean)
+          .pow(2)
+          .sum(-1);
   if (was_training) policy.train();
   return distance.view({rows, n}).argmin(-1);
 }
