@@ -22,11 +22,13 @@ il_weight: 1.0            # alpha_2, the imitation reward's weight
 di_weight: 1.0e-4         # alpha_1, the posterior log-likelihood bonus (reference 1e-4)
 di_entropy: 1.0e-4        # high-level entropy bonus with directed information (reference 1e-4)
 # AIRL reward: d = D itself, in (0, 1) (what the reference's Hopper and
-# Walker code uses), or logit = log D - log(1 - D) = f - log pi (the paper's
-# form, computed in log space). On tasks that end when the robot falls,
-# logit is mostly negative and the policy learns to fall at once (measured on
-# Hopper: training episodes shrank from 16 to 6 steps in 30 iterations);
-# d's positive reward keeps it alive. Use logit on tasks without termination.
+# Walker code uses); logit = log D - log(1 - D) = f - log pi (the paper's
+# form, computed in log space); softplus = -log(1 - D) = softplus(f - log pi)
+# (the reference's AntPush form), positive like d but unbounded above. On
+# tasks that end when the robot falls, logit is mostly negative and the policy
+# learns to fall at once (measured on Hopper: training episodes shrank from 16
+# to 6 steps in 30 iterations); d's and softplus's positive reward keeps it
+# alive. Use logit on tasks without termination.
 airl_reward: d
 # tau in D = exp f / (exp f + pi^tau), so AIRL's reward is f - tau log pi:
 # the weight of the policy's own entropy (the paper and reference: 1).
@@ -45,6 +47,7 @@ bc_lr: 1.0e-3
 bc_pretrain_epochs: 20    # behaviour-cloning epochs before adversarial training (EM for options: 10 rounds labelling by the nearest option mean, as k-means, then Viterbi); 0: none, as the paper. Measured on Hopper seed 1: without, stuck standing (~1,040) for 220 iterations; with 20, 2,604 at iteration 20 and 2,872 at 220
 eval_every: 5             # iterations between evaluations (reference 5)
 eval_episodes: 8          # deterministic episodes per evaluation (reference 8)
+final_episodes: 20        # deterministic episodes of the final evaluation (result.yaml); more than 8 for a steadier figure
 checkpoint_every: 10      # iterations between resumable checkpoints
 threads: 1                # LibTorch threads; two runs share the 2 cores best at 1
 

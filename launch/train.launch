@@ -14,7 +14,7 @@
   <arg name="output" default="" doc="run folder; empty: OUTPUT_ROOT/TASK_ALGO_sSEED (an existing run there is refused: resume it)"/>
   <arg name="resume" default="" doc="a run folder to continue from its last checkpoint (its own settings; task, algo, demos, seed are ignored)"/>
   <arg name="config" default="$(find hairl)/config/hairl.yaml" doc="algorithm configuration"/>
-  <arg name="eval_episodes" default="10" doc="episodes of the final evaluation"/>
+  <arg name="eval_episodes" default="0" doc="episodes of the final evaluation; 0 = the config's final_episodes (20)"/>
   <arg name="exit_when_done" default="true" doc="end the launch when the run ends (false: keep serving ~train and ~evaluate)"/>
 
   <node name="trainer_node" pkg="hairl" type="trainer_node" output="screen"

@@ -86,8 +86,10 @@ void TrainerConfig::validate() const {
   require(iterations >= 1, "iterations must be positive");
   require(e_step == "viterbi" || e_step == "posterior",
           "e_step is '" + e_step + "'; expected 'viterbi' or 'posterior'");
-  require(airl_reward == "logit" || airl_reward == "d",
-          "airl_reward is '" + airl_reward + "'; expected 'logit' or 'd'");
+  require(
+      airl_reward == "logit" || airl_reward == "d" || airl_reward == "softplus",
+      "airl_reward is '" + airl_reward +
+          "'; expected 'logit', 'd' or 'softplus'");
   require(airl_temperature > 0, "airl_temperature must be positive");
   require(il_weight >= 0 && di_weight >= 0 && di_entropy >= 0,
           "il_weight, di_weight and di_entropy must be >= 0");
@@ -101,10 +103,10 @@ void TrainerConfig::validate() const {
   require(bc_pretrain_epochs >= 0, "bc_pretrain_epochs must be >= 0");
   require(posterior_epochs >= 1 && bc_epochs >= 1 && bc_minibatch >= 1,
           "posterior_epochs, bc_epochs and bc_minibatch must be positive");
-  require(eval_every >= 1 && eval_episodes >= 1 && checkpoint_every >= 1 &&
-              threads >= 1,
-          "eval_every, eval_episodes, checkpoint_every and threads must be "
-          "positive");
+  require(eval_every >= 1 && eval_episodes >= 1 && final_episodes >= 1 &&
+              checkpoint_every >= 1 && threads >= 1,
+          "eval_every, eval_episodes, final_episodes, checkpoint_every and "
+          "threads must be positive");
 }
 
 TrainerConfig read_trainer_config(const Config& config) {
@@ -465,6 +467,10 @@ std::vector<std::vector<int64_t>> Trainer::infer_options(
 
 double Trainer::demo_return() const { return s_->demo_return; }
 double Trainer::best_return() const { return s_->best_return; }
+size_t Trainer::demo_episodes() const {
+  return s_->demo_segments.lengths.size();
+}
+int64_t Trainer::demo_steps() const { return s_->demo_observations.size(0); }
 
 torch::Tensor Trainer::State::demo_options(const torch::Tensor& normalized,
                                            const std::string& e_step,
@@ -591,7 +597,10 @@ torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
   const torch::Tensor logit =
       f -
       config.airl_temperature * (rollout.log_prob_high + rollout.log_prob_low);
-  return config.airl_reward == "logit" ? logit : torch::sigmoid(logit);
+  if (config.airl_reward == "logit") return logit;
+  // -log(1 - D) = softplus(logit): positive like D, unbounded above.
+  if (config.airl_reward == "softplus") return torch::softplus(logit);
+  return torch::sigmoid(logit);
 }
 
 torch::Tensor Trainer::State::train_posterior(const Rollout& rollout,

@@ -59,7 +59,7 @@ class Training {
       }
     }
     pnh.param<std::string>("output_root", output_root_, "hairl_runs");
-    pnh.param("eval_episodes", eval_episodes_, 10);
+    pnh.param("eval_episodes", eval_episodes_, 0);
     pnh.param("exit_when_done", exit_when_done_, false);
     progress_pub_ = pnh.advertise<hairl::TrainProgress>("progress", 100);
     train_srv_ = pnh.advertiseService("train", &Training::on_train, this);
@@ -183,7 +183,9 @@ class Training {
                             publish(p, false, true, "");
                           });
       if (trainer->done()) {
-        const hairl::EpisodeStats stats = trainer->report(eval_episodes_);
+        const hairl::EpisodeStats stats = trainer->report(
+            eval_episodes_ > 0 ? eval_episodes_
+                               : trainer->config().final_episodes);
         message = summary(*trainer, stats);
       } else {
         message = "stopped at iteration " +
@@ -345,7 +347,7 @@ class Training {
   ros::NodeHandle pnh_;
   std::string config_path_, output_root_;
   RunRequest defaults_;
-  int eval_episodes_ = 10;
+  int eval_episodes_ = 0;  // 0: the config's final_episodes
   bool exit_when_done_ = false;
   std::atomic<bool> running_{false}, stop_{false};
   std::string run_id_, last_policy_;

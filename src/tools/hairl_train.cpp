@@ -115,7 +115,8 @@ int main(int argc, char** argv) {
           "(%zu steps) -> %s\n",
           config.algo.c_str(), config.task.c_str(),
           static_cast<unsigned long long>(config.seed), config.iterations,
-          demos.episodes.size(), demos.steps(), args[1].c_str());
+          trainer->demo_episodes(), static_cast<size_t>(trainer->demo_steps()),
+          args[1].c_str());
     }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
@@ -128,7 +129,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     const hairl::EpisodeStats final_eval =
-        trainer->report(trainer->config().eval_episodes);
+        trainer->report(trainer->config().final_episodes);
     std::printf(
         "hairl_train done: final policy %.1f +- %.1f (min %.1f, max %.1f) over "
         "%zu episodes; demos %.1f; best evaluation %.1f\n"

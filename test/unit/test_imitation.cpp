@@ -263,6 +263,21 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   c = TrainerConfig();
   c.e_step = "guess";
   EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = TrainerConfig();
+  for (const char* form : {"d", "logit", "softplus"}) {
+    c.airl_reward = form;
+    EXPECT_NO_THROW(c.validate()) << form;
+  }
+  c.airl_reward = "exp";
+  try {
+    c.validate();
+    FAIL() << "an unknown airl_reward was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("softplus"), std::string::npos);
+  }
+  c = TrainerConfig();
+  c.final_episodes = 0;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
   EXPECT_THROW(read_trainer_config(Config::from_string("itrations: 3")),
                std::invalid_argument);
   // The YAML written into checkpoints reads back to the same config.

@@ -49,7 +49,7 @@ struct TrainerConfig {
   double il_weight = 1.0;          // alpha_2: the imitation reward's weight
   double di_weight = 1e-4;         // alpha_1: the posterior bonus's weight
   double di_entropy = 1e-4;        // the high level's entropy bonus (with DI)
-  std::string airl_reward = "d";   // d | logit (see config/hairl.yaml)
+  std::string airl_reward = "d";   // d | logit | softplus (config/hairl.yaml)
   // tau in D = exp f / (exp f + pi^tau): the weight of the policy's
   // entropy in AIRL's reward f - tau log pi (the paper: 1).
   double airl_temperature = 1.0;
@@ -68,6 +68,8 @@ struct TrainerConfig {
   int bc_pretrain_epochs = 0;
   int eval_every = 5;
   int eval_episodes = 8;
+  // Deterministic episodes of the final evaluation (result.yaml).
+  int final_episodes = 20;
   int checkpoint_every = 10;
   int threads = 1;
   PolicyConfig policy;
@@ -102,6 +104,7 @@ struct TrainerConfig {
     v("bc_pretrain_epochs", bc_pretrain_epochs);
     v("eval_every", eval_every);
     v("eval_episodes", eval_episodes);
+    v("final_episodes", final_episodes);
     v("checkpoint_every", checkpoint_every);
     v("threads", threads);
   }
@@ -171,6 +174,9 @@ class Trainer {
   std::vector<std::vector<int64_t>> infer_options(
       const Demonstrations& demos) const;
   double demo_return() const;  // NaN when the demos have no rewards
+  // The demonstrations trained on (whole episodes up to demo_steps).
+  size_t demo_episodes() const;
+  int64_t demo_steps() const;
   double best_return() const;  // of the periodic evaluations
 
  private:
