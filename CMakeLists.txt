@@ -160,6 +160,12 @@ target_link_libraries(hairl_train hairl_ros hairl_learning)
 target_compile_definitions(hairl_train PRIVATE
   HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
+add_executable(hairl_evaluate src/tools/hairl_evaluate.cpp)
+target_include_directories(hairl_evaluate PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(hairl_evaluate hairl_ros hairl_learning)
+target_compile_definitions(hairl_evaluate PRIVATE
+  HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+
 # A scripted demo of the simulator node (make run).
 add_executable(sim_demo src/tools/sim_demo.cpp)
 target_include_directories(sim_demo PRIVATE ${catkin_INCLUDE_DIRS})
@@ -168,7 +174,7 @@ add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 
 install(TARGETS hairl_core hairl_learning hairl_ros hairl_bench_demos demo_recorder trainer_node
   sim_node policy_node hairl_bench
-  hairl_bench_options hairl_bench_policy hairl_bench_ros sim_demo train_expert hairl_train
+  hairl_bench_options hairl_bench_policy hairl_bench_ros sim_demo train_expert hairl_train hairl_evaluate
   watch_episodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -22,10 +22,8 @@
 #include <thread>
 
 #include "hairl/il/trainer.h"
-#include "hairl/io/checkpoint.h"
 #include "hairl/ros/demo_bag.h"
 #include "hairl/ros/demo_recording.h"
-#include "hairl/sim/model.h"
 
 namespace {
 
@@ -303,25 +301,13 @@ class Training {
     const uint64_t seed =
         static_cast<uint64_t>(req.seed >= 0 ? req.seed : defaults_.seed);
     try {
-      const hairl::PolicyCheckpoint checkpoint = hairl::load_policy(path);
-      std::shared_ptr<const hairl::Task> task =
-          hairl::make_task(checkpoint.task);
-      hairl::ModelPtr model =
-          hairl::load_model(models_dir() + "/" + task->model_file());
-      hairl::check_compatible(checkpoint, path, checkpoint.task,
-                              task->observation_size(*model), model->nu);
-      std::vector<hairl::DemoEpisode> recorded;
-      const hairl::EpisodeStats stats = hairl::evaluate_policy(
-          *checkpoint.policy, model, task, episodes, seed, req.deterministic,
-          req.bag.empty() ? nullptr : &recorded);
+      const hairl::CheckpointEvaluation evaluation =
+          hairl::evaluate_checkpoint(path, models_dir(), episodes, seed,
+                                     req.deterministic, !req.bag.empty());
+      const hairl::EpisodeStats& stats = evaluation.stats;
       if (!req.bag.empty()) {
-        hairl::Demonstrations demos;
-        demos.task = checkpoint.task;
-        demos.observation_size = checkpoint.policy->observation_size();
-        demos.action_size = checkpoint.policy->action_size();
-        demos.episodes = std::move(recorded);
-        hairl::write_demo_bag(req.bag, demos,
-                              model->opt.timestep * task->frame_skip(),
+        hairl::write_demo_bag(req.bag, evaluation.episodes,
+                              evaluation.control_period,
                               "evaluation of " + path);
       }
       res.mean = stats.mean();

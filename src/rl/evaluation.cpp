@@ -6,6 +6,10 @@
 #include <cmath>
 #include <numeric>
 
+#include "hairl/io/checkpoint.h"
+#include "hairl/sim/model.h"
+#include "hairl/sim/task.h"
+
 namespace hairl {
 
 double EpisodeStats::mean() const {
@@ -113,6 +117,26 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
     record->push_back(std::move(episode));
   }
   return stats;
+}
+
+CheckpointEvaluation evaluate_checkpoint(const std::string& path,
+                                         const std::string& model_dir,
+                                         int episodes, uint64_t seed,
+                                         bool deterministic, bool record) {
+  const PolicyCheckpoint checkpoint = load_policy(path);
+  std::shared_ptr<const Task> task = make_task(checkpoint.task);
+  ModelPtr model = load_model(model_dir + "/" + task->model_file());
+  check_compatible(checkpoint, path, checkpoint.task,
+                   task->observation_size(*model), model->nu);
+  CheckpointEvaluation result;
+  result.control_period = model->opt.timestep * task->frame_skip();
+  result.episodes.task = checkpoint.task;
+  result.episodes.observation_size = checkpoint.policy->observation_size();
+  result.episodes.action_size = checkpoint.policy->action_size();
+  result.stats = evaluate_policy(*checkpoint.policy, model, task, episodes,
+                                 seed, deterministic,
+                                 record ? &result.episodes.episodes : nullptr);
+  return result;
 }
 
 }  // namespace hairl

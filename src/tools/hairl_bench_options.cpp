@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <string>
 
+#include "arguments.h"
 #include "hairl/il/estep.h"
 #include "hairl/il/trainer.h"
 #include "hairl/sim/env.h"
@@ -27,11 +28,11 @@ int main(int argc, char** argv) {
     for (int i = 3; i + 1 < argc; i += 2) {
       const std::string flag = argv[i];
       if (flag == "--seed") {
-        config.seed = std::stoull(argv[i + 1]);
+        config.seed = hairl::integer_argument(argv[i], argv[i + 1]);
       } else if (flag == "--iterations") {
-        config.iterations = std::stoi(argv[i + 1]);
+        config.iterations = hairl::integer_argument(argv[i], argv[i + 1], 1);
       } else if (flag == "--episodes") {
-        episodes = std::stoi(argv[i + 1]);
+        episodes = hairl::integer_argument(argv[i], argv[i + 1], 1);
       } else {
         std::fprintf(stderr, "unknown option %s\n", flag.c_str());
         return 2;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "arguments.h"
 #include "hairl/il/trainer.h"
 #include "hairl/ros/demo_bag.h"
 
@@ -87,11 +88,11 @@ int main(int argc, char** argv) {
         } else if (flag == "--task") {
           config.task = value;
         } else if (flag == "--seed") {
-          config.seed = std::stoull(value);
+          config.seed = hairl::integer_argument(flag, value);
         } else if (flag == "--iterations") {
-          config.iterations = std::stoi(value);
+          config.iterations = hairl::integer_argument(flag, value, 1);
         } else if (flag == "--demo-steps") {
-          config.demo_steps = std::stoull(value);
+          config.demo_steps = hairl::integer_argument(flag, value);
         } else if (flag == "--models") {
           models = value;
         } else {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "arguments.h"
 #include "hairl/rl/expert_training.h"
 
 namespace {
@@ -39,9 +40,9 @@ int main(int argc, char** argv) {
       if (args[i] == "--models") {
         models = args[i + 1];
       } else if (args[i] == "--seed") {
-        config.seed = std::stoull(args[i + 1]);
+        config.seed = hairl::integer_argument(args[i], args[i + 1]);
       } else if (args[i] == "--steps") {
-        config.total_steps = std::stoull(args[i + 1]);
+        config.total_steps = hairl::integer_argument(args[i], args[i + 1], 1);
       } else {
         std::fprintf(stderr, "unknown option %s\n", args[i].c_str());
         return usage();

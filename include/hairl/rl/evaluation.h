@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "hairl/il/demonstrations.h"
@@ -30,5 +31,19 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                              std::shared_ptr<const Task> task, int episodes,
                              uint64_t seed, bool deterministic,
                              std::vector<DemoEpisode>* record = nullptr);
+
+// A policy file evaluated on the task it was trained for.
+struct CheckpointEvaluation {
+  EpisodeStats stats;
+  Demonstrations episodes;    // filled when asked to record
+  double control_period = 0;  // seconds per step (for a bag of `episodes`)
+};
+// Loads the policy at `path` and its task's model from `model_dir`, then
+// runs evaluate_policy. Throws CheckpointError for a bad file or one that
+// does not fit its task.
+CheckpointEvaluation evaluate_checkpoint(const std::string& path,
+                                         const std::string& model_dir,
+                                         int episodes, uint64_t seed,
+                                         bool deterministic, bool record);
 
 }  // namespace hairl

@@ -1,0 +1,74 @@
+// hairl_evaluate: a policy checkpoint's return on its task, without ROS
+// running (the same evaluation as trainer_node's ~evaluate).
+//
+//   hairl_evaluate POLICY.pt [--episodes N] [--seed N] [--sampled]
+//                  [--bag OUT.bag] [--models DIR]
+//
+// Prints each episode's return and length, then mean +- std, min and max.
+#include <cstdio>
+#include <string>
+
+#include "arguments.h"
+#include "hairl/rl/evaluation.h"
+#include "hairl/ros/demo_bag.h"
+
+namespace {
+int usage() {
+  std::fprintf(stderr,
+               "usage: hairl_evaluate POLICY.pt [--episodes N] [--seed N] "
+               "[--sampled] [--bag OUT.bag] [--models DIR]\n");
+  return 2;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage();
+  const std::string path = argv[1];
+  int episodes = 20;
+  uint64_t seed = 0;
+  bool deterministic = true;
+  std::string bag, models = HAIRL_MODEL_DIR;
+  try {
+    for (int i = 2; i < argc; ++i) {
+      const std::string flag = argv[i];
+      if (flag == "--sampled") {
+        deterministic = false;
+        continue;
+      }
+      if (i + 1 >= argc) return usage();
+      const std::string value = argv[++i];
+      if (flag == "--episodes") {
+        episodes = hairl::integer_argument(flag, value, 1);
+      } else if (flag == "--seed") {
+        seed = hairl::integer_argument(flag, value);
+      } else if (flag == "--bag") {
+        bag = value;
+      } else if (flag == "--models") {
+        models = value;
+      } else {
+        std::fprintf(stderr, "unknown option %s\n", flag.c_str());
+        return usage();
+      }
+    }
+    const hairl::CheckpointEvaluation evaluation = hairl::evaluate_checkpoint(
+        path, models, episodes, seed, deterministic, !bag.empty());
+    const hairl::EpisodeStats& stats = evaluation.stats;
+    for (size_t i = 0; i < stats.returns.size(); ++i) {
+      std::printf("episode %3zu  return %8.1f  length %4d\n", i,
+                  stats.returns[i], stats.lengths[i]);
+    }
+    std::printf("%d %s episodes of %s: %.1f +- %.1f (min %.1f, max %.1f)\n",
+                episodes, deterministic ? "deterministic" : "sampled",
+                path.c_str(), stats.mean(), stats.std(), stats.min(),
+                stats.max());
+    if (!bag.empty()) {
+      hairl::write_demo_bag(bag, evaluation.episodes, evaluation.control_period,
+                            "evaluation of " + path);
+      std::printf("episodes in %s\n", bag.c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hairl_evaluate: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
