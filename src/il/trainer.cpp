@@ -178,7 +178,7 @@ struct Trainer::State {
   // reach 4) would let the discriminator tell it from any policy by values
   // that change nothing in the simulation.
   torch::Tensor demo_observations, demo_actions, demo_labels;
-  torch::Tensor action_low, action_high;  // the control range
+  std::unique_ptr<ControlLimits> limits;  // the control range
   Segments demo_segments;
   double demo_return = NAN;
 
@@ -187,9 +187,6 @@ struct Trainer::State {
   double seconds = 0;  // over every session of the run
   double best_return = -INFINITY;
 
-  torch::Tensor executed(const torch::Tensor& actions) const {
-    return torch::max(torch::min(actions, action_high), action_low);
-  }
   bool trains_posterior() const {
     return algo.hierarchical &&
            (algo.directed_info || config.e_step == "posterior");
@@ -242,13 +239,7 @@ void Trainer::State::build() {
         torch::optim::AdamOptions(config.discriminator_lr)
             .weight_decay(config.discriminator_weight_decay));
   }
-  const ControlRange range = control_range(*model);
-  action_low = torch::from_blob(const_cast<double*>(range.low.data()),
-                                {range.low.size()}, torch::kDouble)
-                   .to(torch::kFloat);
-  action_high = torch::from_blob(const_cast<double*>(range.high.data()),
-                                 {range.high.size()}, torch::kDouble)
-                    .to(torch::kFloat);
+  limits = std::make_unique<ControlLimits>(*model);
   if (trains_posterior()) {
     posterior =
         Posterior(collector->observation_size(), options(), config.posterior);
@@ -346,7 +337,7 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
     throw std::invalid_argument(
         "the demonstrations hold a non-finite observation or action");
   }
-  s.demo_actions = s.executed(s.demo_actions);
+  s.demo_actions = s.limits->clip(s.demo_actions);
   // Behaviour cloning starts from the demos' statistics (pure BC never
   // rolls out).
   if (s.algo.imitation == "bc" || config.bc_pretrain_epochs > 0) {
@@ -458,7 +449,7 @@ std::vector<std::vector<int64_t>> Trainer::infer_options(
     one.starts = {0};
     one.lengths = {length};
     const torch::Tensor options = viterbi_options(
-        *s.policy, s.policy->normalize(obs), s.executed(actions), one);
+        *s.policy, s.policy->normalize(obs), s.limits->clip(actions), one);
     labels.emplace_back(options.data_ptr<int64_t>(),
                         options.data_ptr<int64_t>() + length);
   }
@@ -548,11 +539,11 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
       const torch::Tensor expert_f =
           discriminator->forward(expert_obs, demo_prev.index_select(0, ei),
                                  labels.index_select(0, ei), expert_act);
-      const torch::Tensor policy_f =
-          discriminator->forward(rollout.observations.index_select(0, pi),
-                                 rollout.prev_options.index_select(0, pi),
-                                 rollout.options.index_select(0, pi),
-                                 executed(rollout.actions.index_select(0, pi)));
+      const torch::Tensor policy_f = discriminator->forward(
+          rollout.observations.index_select(0, pi),
+          rollout.prev_options.index_select(0, pi),
+          rollout.options.index_select(0, pi),
+          limits->clip(rollout.actions.index_select(0, pi)));
       torch::Tensor expert_logit = expert_f, policy_logit = policy_f;
       if (airl) {
         expert_logit = expert_f - demo_log_pi.index_select(0, ei);
@@ -591,7 +582,7 @@ torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
   torch::NoGradGuard no_grad;
   const torch::Tensor f =
       discriminator->forward(rollout.observations, rollout.prev_options,
-                             rollout.options, executed(rollout.actions));
+                             rollout.options, limits->clip(rollout.actions));
   if (algo.imitation == "gail") return -log_one_minus_d(f);
   // logit(D) = f - log pi = log D - log(1 - D), the paper's AIRL reward.
   const torch::Tensor logit =

@@ -57,10 +57,24 @@ torch::Tensor high_level_value(PolicyImpl& policy,
 }
 }  // namespace
 
+ControlLimits::ControlLimits(const mjModel& model) {
+  const ControlRange range = control_range(model);
+  low_ = torch::from_blob(const_cast<double*>(range.low.data()),
+                          {range.low.size()}, torch::kDouble)
+             .to(torch::kFloat);
+  high_ = torch::from_blob(const_cast<double*>(range.high.data()),
+                           {range.high.size()}, torch::kDouble)
+              .to(torch::kFloat);
+}
+
+torch::Tensor ControlLimits::clip(const torch::Tensor& actions) const {
+  return torch::max(torch::min(actions, high_), low_);
+}
+
 Collector::Collector(ModelPtr model, std::shared_ptr<const Task> task, int envs,
                      uint64_t seed)
     : batch_(model, std::move(task), envs, seed),
-      range_(control_range(*model)),
+      limits_(*model),
       episode_return_(envs, 0.0),
       episode_length_(envs, 0) {
   batch_.reset();
@@ -79,12 +93,6 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
   r.envs = envs;
   std::vector<torch::Tensor> obs, prev, opt, actions, lph, lpl, vh, vl, rew,
       term, trunc, tval;
-  const torch::Tensor low =
-      torch::from_blob(range_.low.data(), {range_.low.size()}, torch::kDouble)
-          .to(torch::kFloat);
-  const torch::Tensor high =
-      torch::from_blob(range_.high.data(), {range_.high.size()}, torch::kDouble)
-          .to(torch::kFloat);
   RowMatrix env_actions(envs, batch_.action_size());
 
   for (int t = 0; t < steps; ++t) {
@@ -94,7 +102,7 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
     const PolicyAction a = act(policy, normalized, prev_options_, false);
     const torch::Tensor q = policy.option_values(normalized);
     torch::Tensor sent = a.action;
-    if (clip_actions) sent = torch::max(torch::min(sent, high), low);
+    if (clip_actions) sent = limits_.clip(sent);
     const torch::Tensor sent_double = sent.to(torch::kDouble).contiguous();
     std::copy(sent_double.data_ptr<double>(),
               sent_double.data_ptr<double>() + sent_double.numel(),

@@ -16,6 +16,17 @@ class OutputArchive;
 
 namespace hairl {
 
+// Actions clipped to a model's control range, as the simulator executes
+// them (the rollouts, and what the discriminator is shown).
+class ControlLimits {
+ public:
+  explicit ControlLimits(const mjModel& model);
+  torch::Tensor clip(const torch::Tensor& actions) const;
+
+ private:
+  torch::Tensor low_, high_;  // float, +-infinity where unlimited
+};
+
 class Collector {
  public:
   Collector(ModelPtr model, std::shared_ptr<const Task> task, int envs,
@@ -42,7 +53,7 @@ class Collector {
 
  private:
   EnvBatch batch_;
-  ControlRange range_;
+  ControlLimits limits_;
   torch::Tensor prev_options_;          // (B), N at episode starts
   std::vector<double> episode_return_;  // running, per environment
   std::vector<int> episode_length_;
