@@ -33,6 +33,12 @@ airl_reward: d
 # tau in D = exp f / (exp f + pi^tau), so AIRL's reward is f - tau log pi:
 # the weight of the policy's own entropy (the paper and reference: 1).
 airl_temperature: 1.0
+# Learn the reward of the absorbing state that follows a termination (Kostrikov
+# et al., Discriminator-Actor-Critic, 2019): the discriminator scores it like
+# any state (experts that never fall teach it that falling is the policy's
+# doing), and a terminal step's value becomes that reward / (1 - gamma). The
+# reference has none (a terminal step is worth 0). false: worth 0.
+absorbing: true
 discriminator_every: 3    # iterations between discriminator updates (reference 3)
 discriminator_epochs: 10  # reference 10
 discriminator_minibatch: 256

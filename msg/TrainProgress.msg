@@ -17,7 +17,8 @@ float64 policy_accuracy
 float64 discriminator_loss
 float64 posterior_loss
 float64 bc_loss
-float64 imitation_reward   # mean learned reward of the rollout
+float64 imitation_reward   # mean learned reward of the rollout (terminal steps include the absorbing state's value)
+float64 absorbing_reward   # the learned reward per step after a termination (NaN without absorbing)
 float64 loss_high
 float64 loss_low
 float64 loss_value

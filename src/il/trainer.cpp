@@ -55,11 +55,11 @@ const std::vector<std::string> kColumns = {
     "steps_per_second", "train_return",       "eval_return",
     "eval_std",         "demo_return",        "expert_accuracy",
     "policy_accuracy",  "discriminator_loss", "posterior_loss",
-    "bc_loss",          "imitation_reward",   "loss_high",
-    "loss_low",         "loss_value",         "entropy_high",
-    "entropy_low",      "approx_kl",          "time_rollout",
-    "time_e_step",      "time_discriminator", "time_posterior",
-    "time_ppo",         "time_evaluation"};
+    "bc_loss",          "imitation_reward",   "absorbing_reward",
+    "loss_high",        "loss_low",           "loss_value",
+    "entropy_high",     "entropy_low",        "approx_kl",
+    "time_rollout",     "time_e_step",        "time_discriminator",
+    "time_posterior",   "time_ppo",           "time_evaluation"};
 }  // namespace
 
 Algorithm algorithm(const std::string& name) {
@@ -180,6 +180,7 @@ struct Trainer::State {
   torch::Tensor demo_observations, demo_actions, demo_labels;
   std::unique_ptr<ControlLimits> limits;  // the control range
   Segments demo_segments;
+  int64_t demo_terminations = 0;  // demo episodes that ended by termination
   double demo_return = NAN;
 
   int iteration = 0;
@@ -200,6 +201,8 @@ struct Trainer::State {
                            const torch::Tensor& demo_normalized,
                            const torch::Tensor& labels, TrainerProgress& p);
   torch::Tensor imitation_rewards(const Rollout& rollout);
+  // The policy's reward for a discriminator logit (by algo, airl_reward).
+  torch::Tensor reward_of(const torch::Tensor& logit) const;
   torch::Tensor train_posterior(const Rollout& rollout, TrainerProgress& p);
   void behaviour_cloning(int epochs, torch::optim::Adam& optimizer,
                          const std::string& e_step, TrainerProgress& p);
@@ -329,6 +332,7 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
     }
     has_rewards &= e->rewards.size() == length;
     total_return += e->total_reward();
+    s.demo_terminations += e->terminated;
     row += length;
   }
   if (has_rewards) s.demo_return = total_return / chosen.size();
@@ -503,6 +507,11 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
   }
   const int64_t policy_rows = rollout.observations.size(0);
   const int64_t demo_rows = demo_normalized.size(0);
+  // Absorbing states weigh as often as terminations occur per step.
+  const double policy_absorbing =
+      rollout.terminated.sum().item<double>() / policy_rows;
+  const double demo_absorbing =
+      static_cast<double>(demo_terminations) / demo_rows;
   const int64_t batch = config.discriminator_minibatch;
   discriminator->train();
   double loss_sum = 0, expert_right = 0, policy_right = 0, counted = 0;
@@ -551,6 +560,11 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
       }
       torch::Tensor loss =
           -log_d(expert_logit).mean() - log_one_minus_d(policy_logit).mean();
+      if (config.absorbing) {
+        const torch::Tensor f = discriminator->absorbing();
+        loss = loss - demo_absorbing * log_d(f) -
+               policy_absorbing * log_one_minus_d(f);
+      }
       if (penalise) {
         // Zero-centred penalty on the expert samples' input gradient.
         const auto grads = torch::autograd::grad(
@@ -583,11 +597,26 @@ torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
   const torch::Tensor f =
       discriminator->forward(rollout.observations, rollout.prev_options,
                              rollout.options, limits->clip(rollout.actions));
-  if (algo.imitation == "gail") return -log_one_minus_d(f);
   // logit(D) = f - log pi = log D - log(1 - D), the paper's AIRL reward.
   const torch::Tensor logit =
-      f -
-      config.airl_temperature * (rollout.log_prob_high + rollout.log_prob_low);
+      algo.imitation == "gail"
+          ? f
+          : f - config.airl_temperature *
+                    (rollout.log_prob_high + rollout.log_prob_low);
+  torch::Tensor rewards = reward_of(logit);
+  if (config.absorbing) {
+    // A terminal step's value: the absorbing state's reward forever after.
+    const double gamma = config.ppo.gamma;
+    rewards = rewards + rollout.terminated.to(torch::kFloat) *
+                            (gamma / (1 - gamma)) *
+                            reward_of(discriminator->absorbing());
+  }
+  return rewards;
+}
+
+torch::Tensor Trainer::State::reward_of(const torch::Tensor& logit) const {
+  // GAIL: -log(1 - D).
+  if (algo.imitation == "gail") return -log_one_minus_d(logit);
   if (config.airl_reward == "logit") return logit;
   // -log(1 - D) = softplus(logit): positive like D, unbounded above.
   if (config.airl_reward == "softplus") return torch::softplus(logit);
@@ -691,6 +720,11 @@ TrainerProgress Trainer::iterate() {
     }
     torch::Tensor rewards = s.config.il_weight * s.imitation_rewards(rollout);
     p.imitation_reward = rewards.mean().item<double>();
+    if (s.config.absorbing && s.algo.imitation != "bc") {
+      torch::NoGradGuard no_grad;
+      p.absorbing_reward =
+          s.reward_of(s.discriminator->absorbing()).item<double>();
+    }
     if (s.trains_posterior()) {
       const torch::Tensor bonus = s.train_posterior(rollout, p);
       if (s.algo.directed_info) rewards = rewards + s.config.di_weight * bonus;
@@ -729,11 +763,11 @@ TrainerProgress Trainer::iterate() {
               p.steps_per_second,  p.train_return,       p.eval_return,
               p.eval_std,          p.demo_return,        p.expert_accuracy,
               p.policy_accuracy,   p.discriminator_loss, p.posterior_loss,
-              p.bc_loss,           p.imitation_reward,   p.ppo.loss_high,
-              p.ppo.loss_low,      p.ppo.loss_value,     p.ppo.entropy_high,
-              p.ppo.entropy_low,   p.ppo.approx_kl,      p.time_rollout,
-              p.time_e_step,       p.time_discriminator, p.time_posterior,
-              p.time_ppo,          p.time_evaluation});
+              p.bc_loss,           p.imitation_reward,   p.absorbing_reward,
+              p.ppo.loss_high,     p.ppo.loss_low,       p.ppo.loss_value,
+              p.ppo.entropy_high,  p.ppo.entropy_low,    p.ppo.approx_kl,
+              p.time_rollout,      p.time_e_step,        p.time_discriminator,
+              p.time_posterior,    p.time_ppo,           p.time_evaluation});
   if (s.iteration % s.config.checkpoint_every == 0 || done()) checkpoint();
   return p;
 }
@@ -797,6 +831,7 @@ void Trainer::State::save_state() const {
                                    : torch::empty({0}, torch::kLong));
   archive.write("demo_starts", torch::tensor(demo_segments.starts));
   archive.write("demo_lengths", torch::tensor(demo_segments.lengths));
+  archive.write("demo_terminations", torch::tensor(demo_terminations));
   std::ostringstream payload;
   archive.save_to(payload);
   write_checked_file(files.state, kStateKind, kStateVersion, payload.str());
@@ -850,6 +885,9 @@ void Trainer::State::load_state(torch::serialize::InputArchive& archive) {
   archive.read("demo_labels", labels);
   archive.read("demo_starts", starts);
   archive.read("demo_lengths", lengths);
+  torch::Tensor terminations;
+  archive.read("demo_terminations", terminations);
+  demo_terminations = terminations.item<int64_t>();
   if (labels.numel() > 0) demo_labels = labels;
   demo_segments = Segments();
   for (int64_t i = 0; i < starts.numel(); ++i) {

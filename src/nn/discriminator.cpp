@@ -32,6 +32,7 @@ DiscriminatorImpl::DiscriminatorImpl(int observation_size, int action_size,
   network_ = register_module(
       "network", Mlp(observation_size + action_size, config.hidden, outputs,
                      config.activation));
+  absorbing_ = register_parameter("absorbing", torch::zeros({}));
 }
 
 torch::Tensor DiscriminatorImpl::forward(const torch::Tensor& normalized,

@@ -261,6 +261,7 @@ class Training {
     m.posterior_loss = p.posterior_loss;
     m.bc_loss = p.bc_loss;
     m.imitation_reward = p.imitation_reward;
+    m.absorbing_reward = p.absorbing_reward;
     m.loss_high = p.ppo.loss_high;
     m.loss_low = p.ppo.loss_low;
     m.loss_value = p.ppo.loss_value;

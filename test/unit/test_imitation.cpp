@@ -299,6 +299,38 @@ TEST(Trainer, RefusesDemosOfAnotherTask) {
       std::invalid_argument);
 }
 
+// Demos that never end by termination against a policy that falls: the
+// discriminator learns that the absorbing state is the policy's, so with the
+// paper's logit reward ending an episode costs; without absorbing it is 0.
+TEST(Trainer, LearnsThatFallingIsThePolicys) {
+  Demonstrations demos = scripted_demos("hopper", 2, 60);
+  for (DemoEpisode& e : demos.episodes) e.terminated = false;
+  for (const bool absorbing : {true, false}) {
+    SCOPED_TRACE(absorbing);
+    TrainerConfig config = tiny_config("hairl");
+    config.airl_reward = "logit";
+    config.absorbing = absorbing;
+    config.discriminator_every = 1;
+    config.discriminator_epochs = 5;
+    config.iterations = 3;
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR,
+                    fresh_dir("absorbing" + std::to_string(absorbing)));
+    std::atomic<bool> stop{false};
+    std::vector<double> absorbing_rewards;
+    run_training(trainer, stop, [&](const TrainerProgress& p) {
+      absorbing_rewards.push_back(p.absorbing_reward);
+    });
+    ASSERT_EQ(absorbing_rewards.size(), 3u);
+    if (absorbing) {
+      // Starts at logit 0 and falls with every update.
+      EXPECT_LT(absorbing_rewards[0], 0.0);
+      EXPECT_LT(absorbing_rewards[2], absorbing_rewards[0]);
+    } else {
+      for (double r : absorbing_rewards) EXPECT_TRUE(std::isnan(r));
+    }
+  }
+}
+
 TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
   for (const std::string& algo : algorithm_names()) {

@@ -53,6 +53,9 @@ struct TrainerConfig {
   // tau in D = exp f / (exp f + pi^tau): the weight of the policy's
   // entropy in AIRL's reward f - tau log pi (the paper: 1).
   double airl_temperature = 1.0;
+  // Learn the reward of the absorbing state after a termination (DAC);
+  // false: ending an episode is worth nothing more.
+  bool absorbing = true;
   int discriminator_every = 3;
   int discriminator_epochs = 10;
   int discriminator_minibatch = 256;
@@ -90,6 +93,7 @@ struct TrainerConfig {
     v("di_entropy", di_entropy);
     v("airl_reward", airl_reward);
     v("airl_temperature", airl_temperature);
+    v("absorbing", absorbing);
     v("discriminator_every", discriminator_every);
     v("discriminator_epochs", discriminator_epochs);
     v("discriminator_minibatch", discriminator_minibatch);
@@ -128,6 +132,7 @@ struct TrainerProgress {
   double expert_accuracy = NAN, policy_accuracy = NAN;
   double discriminator_loss = NAN, posterior_loss = NAN, bc_loss = NAN;
   double imitation_reward = NAN;  // mean learned reward of the rollout
+  double absorbing_reward = NAN;  // per step after a termination (absorbing)
   PpoStats ppo;
   // Where the iteration's time went, seconds.
   double time_rollout = 0, time_e_step = 0, time_discriminator = 0,

@@ -45,11 +45,19 @@ class DiscriminatorImpl : public torch::nn::Module {
                         const torch::Tensor& option,
                         const torch::Tensor& action);
 
+  // f of the absorbing state that follows a termination (Kostrikov et al.,
+  // "Discriminator-Actor-Critic", 2019): one learned value, a 0-d tensor.
+  // The reward of ending an episode is learned with it, not fixed by the
+  // sign of the reward (a positive reward keeps a policy alive at any cost,
+  // a negative one teaches it to fall).
+  torch::Tensor absorbing() const { return absorbing_; }
+
   int options() const { return options_; }
 
  private:
   int options_;
   Mlp network_{nullptr};
+  torch::Tensor absorbing_;
 };
 TORCH_MODULE(Discriminator);
 
