@@ -39,6 +39,11 @@ airl_temperature: 1.0
 # doing), and a terminal step's value becomes that reward / (1 - gamma). The
 # reference has none (a terminal step is worth 0). false: worth 0.
 absorbing: true
+# The low level's log-std upper bound moves linearly from policy.log_std_max
+# to this over the run (equal: fixed; the reference: fixed at 0). AIRL's
+# reward f - log pi pays for entropy, so the std sits at its bound all run
+# (measured on Hopper) and the bound is in effect the exploration schedule.
+log_std_max_final: 0.0
 discriminator_every: 3    # iterations between discriminator updates (reference 3)
 discriminator_epochs: 10  # reference 10
 discriminator_minibatch: 256

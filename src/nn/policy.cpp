@@ -113,6 +113,13 @@ GaussianParams PolicyImpl::gaussian_head(
   return params;
 }
 
+void PolicyImpl::set_log_std_max(double log_std_max) {
+  PolicyConfig changed = config_;
+  changed.log_std_max = log_std_max;
+  changed.validate();
+  config_ = changed;
+}
+
 torch::Tensor PolicyImpl::make_log_std(MlpImpl& actor) {
   if (config_.log_std == "state") {
     torch::NoGradGuard no_grad;

@@ -10,6 +10,7 @@
 #include "hairl/il/estep.h"
 #include "hairl/il/trainer.h"
 #include "hairl/io/checked_file.h"
+#include "hairl/io/checkpoint.h"
 #include "hairl/nn/discriminator.h"
 #include "hairl/nn/posterior.h"
 #include "hairl/rl/segments.h"
@@ -329,6 +330,27 @@ TEST(Trainer, LearnsThatFallingIsThePolicys) {
       for (double r : absorbing_rewards) EXPECT_TRUE(std::isnan(r));
     }
   }
+}
+
+// The log-std bound follows its schedule, and the saved policy carries it.
+TEST(Trainer, AnnealsTheLogStdBound) {
+  TrainerConfig config = tiny_config("hairl");
+  config.policy.log_std_max = 0.0;
+  config.log_std_max_final = -2.0;
+  config.iterations = 4;
+  Trainer trainer(config, scripted_demos("hopper", 2, 60), HAIRL_MODEL_DIR,
+                  fresh_dir("anneal"));
+  std::atomic<bool> stop{false};
+  std::vector<double> bounds;
+  run_training(trainer, stop, [&](const TrainerProgress&) {
+    bounds.push_back(trainer.policy()->config().log_std_max);
+  });
+  EXPECT_EQ(bounds, (std::vector<double>{0.0, -0.5, -1.0, -1.5}));
+  EXPECT_DOUBLE_EQ(
+      load_policy(trainer.files().policy).policy->config().log_std_max, -1.5);
+  EXPECT_THROW(trainer.policy()->set_log_std_max(-30.0), std::invalid_argument);
+  config.log_std_max_final = 0.5;  // above the starting bound
+  EXPECT_THROW(config.validate(), std::invalid_argument);
 }
 
 TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {

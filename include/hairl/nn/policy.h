@@ -78,6 +78,10 @@ class PolicyImpl : public torch::nn::Module {
   // The index of the dummy "no previous option" (Z_0 = N).
   int initial_option() const { return num_options(); }
   const PolicyConfig& config() const { return config_; }
+  // Moves the log-std's upper bound (a training schedule; the value is part
+  // of config() and so of every checkpoint). Throws std::invalid_argument
+  // unless it stays above log_std_min.
+  void set_log_std_max(double log_std_max);
 
   // Observation normalisation with running statistics, part of the
   // policy's state (saved with it): clamp((obs - mean) / std, -10, 10).
