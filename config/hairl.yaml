@@ -36,14 +36,18 @@ airl_temperature: 1.0
 # Learn the reward of the absorbing state that follows a termination (Kostrikov
 # et al., Discriminator-Actor-Critic, 2019): the discriminator scores it like
 # any state (experts that never fall teach it that falling is the policy's
-# doing), and a terminal step's value becomes that reward / (1 - gamma). The
-# reference has none (a terminal step is worth 0). false: worth 0.
-absorbing: true
-# The low level's log-std upper bound moves linearly from policy.log_std_max
-# to this over the run (equal: fixed; the reference: fixed at 0). AIRL's
-# reward f - log pi pays for entropy, so the std sits at its bound all run
-# (measured on Hopper) and the bound is in effect the exploration schedule.
-log_std_max_final: 0.0
+# doing), and a terminal step's value becomes that reward / (1 - gamma).
+# false: a terminal step is worth 0 (the reference). With logit it stops the
+# fall-at-once failure (measured on Hopper, seed 1, 1,000 demo steps: training
+# returns 2,000-3,000), but the deterministic policy still fell often
+# (evaluations 212-2,860 over iterations 200-335); with d or softplus it pays
+# for falling until the absorbing value has been learned.
+absorbing: false
+# How far the low level's log-std upper bound falls, linearly, over the run
+# from policy.log_std_max (0: fixed, as the reference). AIRL's reward
+# f - log pi pays for entropy, so the std sits at its bound all run (measured
+# on Hopper) and the bound is in effect the exploration schedule.
+log_std_max_drop: 0.0
 discriminator_every: 3    # iterations between discriminator updates (reference 3)
 discriminator_epochs: 10  # reference 10
 discriminator_minibatch: 256

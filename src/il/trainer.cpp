@@ -91,10 +91,10 @@ void TrainerConfig::validate() const {
       "airl_reward is '" + airl_reward +
           "'; expected 'logit', 'd' or 'softplus'");
   require(airl_temperature > 0, "airl_temperature must be positive");
-  require(log_std_max_final <= policy.log_std_max &&
-              log_std_max_final > policy.log_std_min,
-          "log_std_max_final must lie in (policy.log_std_min, "
-          "policy.log_std_max]");
+  require(log_std_max_drop >= 0 &&
+              policy.log_std_max - log_std_max_drop > policy.log_std_min,
+          "log_std_max_drop must be >= 0 and keep the bound above "
+          "policy.log_std_min");
   require(il_weight >= 0 && di_weight >= 0 && di_entropy >= 0,
           "il_weight, di_weight and di_entropy must be >= 0");
   require(discriminator_every >= 1 && discriminator_epochs >= 1 &&
@@ -698,9 +698,8 @@ TrainerProgress Trainer::iterate() {
   const double progress =
       static_cast<double>(s.iteration) / s.config.iterations;
   const PpoConfig& ppo = s.config.ppo;
-  const double first_max = s.config.policy.log_std_max;
-  s.policy->set_log_std_max(
-      first_max + (s.config.log_std_max_final - first_max) * progress);
+  s.policy->set_log_std_max(s.config.policy.log_std_max -
+                            s.config.log_std_max_drop * progress);
   if (s.algo.imitation == "bc") {
     // The first rounds label by the nearest option mean (see estep.h).
     s.behaviour_cloning(

@@ -336,7 +336,7 @@ TEST(Trainer, LearnsThatFallingIsThePolicys) {
 TEST(Trainer, AnnealsTheLogStdBound) {
   TrainerConfig config = tiny_config("hairl");
   config.policy.log_std_max = 0.0;
-  config.log_std_max_final = -2.0;
+  config.log_std_max_drop = 2.0;
   config.iterations = 4;
   Trainer trainer(config, scripted_demos("hopper", 2, 60), HAIRL_MODEL_DIR,
                   fresh_dir("anneal"));
@@ -349,7 +349,9 @@ TEST(Trainer, AnnealsTheLogStdBound) {
   EXPECT_DOUBLE_EQ(
       load_policy(trainer.files().policy).policy->config().log_std_max, -1.5);
   EXPECT_THROW(trainer.policy()->set_log_std_max(-30.0), std::invalid_argument);
-  config.log_std_max_final = 0.5;  // above the starting bound
+  config.log_std_max_drop = -0.5;  // would raise the bound
+  EXPECT_THROW(config.validate(), std::invalid_argument);
+  config.log_std_max_drop = 25.0;  // below log_std_min
   EXPECT_THROW(config.validate(), std::invalid_argument);
 }
 

@@ -53,13 +53,13 @@ struct TrainerConfig {
   // tau in D = exp f / (exp f + pi^tau): the weight of the policy's
   // entropy in AIRL's reward f - tau log pi (the paper: 1).
   double airl_temperature = 1.0;
-  // The low level's log-std bound moves linearly from policy.log_std_max
-  // to this over the run (equal: fixed). AIRL's -log pi term holds the std
+  // The low level's log-std bound falls linearly by this much over the run,
+  // from policy.log_std_max (0: fixed). AIRL's -log pi term holds the std
   // at its bound, so the bound is the exploration schedule.
-  double log_std_max_final = 0.0;
+  double log_std_max_drop = 0.0;
   // Learn the reward of the absorbing state after a termination (DAC);
-  // false: ending an episode is worth nothing more.
-  bool absorbing = true;
+  // false: ending an episode is worth nothing more (the reference).
+  bool absorbing = false;
   int discriminator_every = 3;
   int discriminator_epochs = 10;
   int discriminator_minibatch = 256;
@@ -98,7 +98,7 @@ struct TrainerConfig {
     v("airl_reward", airl_reward);
     v("airl_temperature", airl_temperature);
     v("absorbing", absorbing);
-    v("log_std_max_final", log_std_max_final);
+    v("log_std_max_drop", log_std_max_drop);
     v("discriminator_every", discriminator_every);
     v("discriminator_epochs", discriminator_epochs);
     v("discriminator_minibatch", discriminator_minibatch);
