@@ -49,6 +49,13 @@ export out csv tool repo
 export demo_steps_hopper=${demo_steps[hopper]} demo_steps_walker2d=${demo_steps[walker2d]}
 
 jobs=()
+for task in ${TASKS:-hopper walker2d}; do
+  for algo in ${ALGOS:-hairl option_airl hgail option_gail gail bc}; do
+    for seed in ${SEEDS:-0 1 2}; do
+      jobs+=("${task}_${algo}_s$seed $task $algo $seed $repo/data/demos/$task.bag")
+    done
+  done
+done
 reference="$repo/../shared/reference/hierairl/Hopper-v2_sample.torch"
 if [ -f "$reference" ] && [[ " ${ALGOS:-hairl} " == *" hairl "* ]]; then
   bag="$out/reference_hopper.bag"
@@ -57,13 +64,6 @@ if [ -f "$reference" ] && [[ " ${ALGOS:-hairl} " == *" hairl "* ]]; then
     jobs+=("hopper_reference_hairl_s$seed hopper hairl $seed $bag")
   done
 fi
-for task in ${TASKS:-hopper walker2d}; do
-  for algo in ${ALGOS:-hairl option_airl hgail option_gail gail bc}; do
-    for seed in ${SEEDS:-0 1 2}; do
-      jobs+=("${task}_${algo}_s$seed $task $algo $seed $repo/data/demos/$task.bag")
-    done
-  done
-done
 printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c \
   'declare -A demo_steps=([hopper]=$demo_steps_hopper [walker2d]=$demo_steps_walker2d); run "$@"' _
 python3 "$repo/bench/table1_summary.py" "$csv"

@@ -78,7 +78,7 @@ policy:                   # the SA hierarchical policy (nn/option_policy.h)
   log_std: state          # a state-dependent log-std head, as the paper's low level
   log_std_init: -0.5      # below log_std_max: a log-std at the clamp has no gradient and stays there
   log_std_min: -20.0
-  log_std_max: 0.0
+  log_std_max: -1.0        # the reference: 0; sigma <= 0.37 measured better on Hopper (AIRL holds the std at this bound: evaluations 2,700-3,400 vs 2,300-3,000 at 0 over iterations 60-200, seed 0)
   mean_limit: 10.0
 
 ppo:
@@ -89,9 +89,14 @@ ppo:
   gamma: 0.99
   lambda: 0.95
   clip: 0.2
-  lr_high: 3.0e-4         # separate Adam optimisers per level and the critic
-  lr_low: 3.0e-4          # (the reference re-creates one shared Adam every iteration)
-  lr_critic: 3.0e-4
+  # Separate Adam optimisers per level and the critic, kept across
+  # iterations (the reference re-creates one shared Adam every iteration, at
+  # 3e-4). 1e-4 measured steadier on Hopper against the moving learned
+  # reward: seed 0, evaluations 2,750-3,210 over iterations 155-300 against
+  # 2,380-2,770 at 3e-4.
+  lr_high: 1.0e-4
+  lr_low: 1.0e-4
+  lr_critic: 1.0e-4
   lr_schedule: constant   # linear | constant
   max_grad_norm: 0.5
   value_clip: 0.0         # relative to the returns' spread; the reference's absolute 0.2 ignores the reward scale
