@@ -1,0 +1,15 @@
+task: hopper
+algo: hairl
+seed: 0
+iterations: 2000
+env_steps: 8192000
+seconds: 3590.169469
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3329.439316
+final_episodes: 20
+final_mean: 2280.496615
+final_std: 21.68028648
+final_min: 2233.492588
+final_max: 2331.483623
+policy: /work/main/bench/results/table1/hopper_hairl_s0/policy.pt

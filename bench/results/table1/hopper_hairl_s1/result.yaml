@@ -1,0 +1,15 @@
+task: hopper
+algo: hairl
+seed: 1
+iterations: 2000
+env_steps: 8192000
+seconds: 3502.29399
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3395.162249
+final_episodes: 20
+final_mean: 1251.750542
+final_std: 749.8291666
+final_min: 359.9885276
+final_max: 1966.898811
+policy: /work/main/bench/results/table1/hopper_hairl_s1/policy.pt
