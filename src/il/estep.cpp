@@ -24,8 +24,7 @@ OptionLikelihoods option_likelihoods(PolicyImpl& policy,
                                      const torch::Tensor& normalized,
                                      const torch::Tensor& actions) {
   torch::NoGradGuard no_grad;
-  const bool was_training = policy.is_training();
-  policy.eval();
+  const EvalMode eval_mode(policy);
   const int64_t rows = normalized.size(0);
   const int n = policy.num_options();
   OptionLikelihoods out;
@@ -39,7 +38,6 @@ OptionLikelihoods option_likelihoods(PolicyImpl& policy,
   out.log_low = gaussian_log_prob(every_option(policy, normalized),
                                   actions.repeat_interleave(n, 0))
                     .view({rows, n});
-  if (was_training) policy.train();
   return out;
 }
 
@@ -102,15 +100,13 @@ torch::Tensor nearest_mean_options(PolicyImpl& policy,
                                    const torch::Tensor& normalized,
                                    const torch::Tensor& actions) {
   torch::NoGradGuard no_grad;
-  const bool was_training = policy.is_training();
-  policy.eval();
+  const EvalMode eval_mode(policy);
   const int64_t rows = normalized.size(0);
   const int n = policy.num_options();
   const torch::Tensor distance =
       (actions.repeat_interleave(n, 0) - every_option(policy, normalized).mean)
           .pow(2)
           .sum(-1);
-  if (was_training) policy.train();
   return distance.view({rows, n}).argmin(-1);
 }
 

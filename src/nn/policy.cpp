@@ -157,8 +157,7 @@ PolicyAction act(PolicyImpl& policy, const torch::Tensor& normalized,
                  const torch::Tensor& prev_option, bool deterministic,
                  int locked_option, c10::optional<at::Generator> generator) {
   torch::NoGradGuard no_grad;
-  const bool was_training = policy.is_training();
-  policy.eval();  // dropout off outside gradient steps
+  const EvalMode eval_mode(policy);
   PolicyAction out;
   const torch::Tensor log_probs =
       torch::log_softmax(policy.option_logits(normalized, prev_option), -1);
@@ -187,7 +186,6 @@ PolicyAction act(PolicyImpl& policy, const torch::Tensor& normalized,
                                 torch::randn(gaussian.mean.sizes(), generator,
                                              gaussian.mean.options());
   out.log_prob_low = gaussian_log_prob(gaussian, out.action);
-  if (was_training) policy.train();
   return out;
 }
 

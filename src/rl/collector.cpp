@@ -46,14 +46,10 @@ torch::Tensor high_level_value(PolicyImpl& policy,
                                const torch::Tensor& normalized,
                                const torch::Tensor& prev_option) {
   torch::NoGradGuard no_grad;
-  const bool was_training = policy.is_training();
-  policy.eval();
+  const EvalMode eval_mode(policy);
   const torch::Tensor probs =
       torch::softmax(policy.option_logits(normalized, prev_option), -1);
-  const torch::Tensor value =
-      (probs * policy.option_values(normalized)).sum(-1);
-  if (was_training) policy.train();
-  return value;
+  return (probs * policy.option_values(normalized)).sum(-1);
 }
 }  // namespace
 

@@ -464,6 +464,31 @@ Demonstrations patrol_demos(int episodes, uint64_t seed,
   return demos;
 }
 
+// H-AIRL with two options on patrol: a warm start of `bc_epochs`, then two
+// iterations; returns the trained policy's Viterbi labels of the demos (their
+// own labels removed), step after step.
+std::vector<int64_t> patrol_options_found(Demonstrations demos, int bc_epochs,
+                                          uint64_t seed,
+                                          const std::string& name) {
+  TrainerConfig config = tiny_config("hairl");
+  config.task = "patrol";
+  config.policy.options = 2;
+  config.iterations = 2;
+  config.ppo.envs = 4;
+  config.ppo.steps = 100;
+  config.bc_pretrain_epochs = bc_epochs;
+  config.seed = seed;
+  Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir(name));
+  std::atomic<bool> stop{false};
+  run_training(trainer, stop, nullptr);
+  for (DemoEpisode& e : demos.episodes) e.options.clear();
+  std::vector<int64_t> found;
+  for (const auto& episode : trainer.infer_options(demos)) {
+    found.insert(found.end(), episode.begin(), episode.end());
+  }
+  return found;
+}
+
 // Annotated demos skip the E-step; the policy learned from them must then
 // find the same segments in the demos by itself (Viterbi), or its options
 // mean nothing.
@@ -474,21 +499,8 @@ TEST(Trainer, LearnsOptionsThatRecoverAnnotatedSubBehaviours) {
   for (DemoEpisode& e : demos.episodes) {
     for (int t = 0; t < e.length(); ++t) e.options.push_back(truth[step++]);
   }
-  TrainerConfig config = tiny_config("hairl");
-  config.task = "patrol";
-  config.policy.options = 2;
-  config.iterations = 2;
-  config.ppo.envs = 4;
-  config.ppo.steps = 100;
-  config.bc_pretrain_epochs = 40;
-  Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("patrol"));
-  std::atomic<bool> stop{false};
-  run_training(trainer, stop, nullptr);
-  for (DemoEpisode& e : demos.episodes) e.options.clear();
-  std::vector<int64_t> found;
-  for (const auto& episode : trainer.infer_options(demos)) {
-    found.insert(found.end(), episode.begin(), episode.end());
-  }
+  const std::vector<int64_t> found =
+      patrol_options_found(demos, 40, 0, "patrol");
   // Demo seeds 11-14: 1.000 each.
   EXPECT_GT(label_agreement(found, truth, 2), 0.9);
 }
@@ -499,21 +511,8 @@ TEST(Trainer, LearnsOptionsThatRecoverAnnotatedSubBehaviours) {
 TEST(Trainer, FindsTheSubBehavioursOfUnlabelledDemos) {
   std::vector<int64_t> truth;
   const Demonstrations demos = patrol_demos(4, 11, &truth);
-  TrainerConfig config = tiny_config("hairl");
-  config.task = "patrol";
-  config.policy.options = 2;
-  config.iterations = 2;
-  config.ppo.envs = 4;
-  config.ppo.steps = 100;
-  config.bc_pretrain_epochs = 60;
-  config.seed = 1;
-  Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("patrol_em"));
-  std::atomic<bool> stop{false};
-  run_training(trainer, stop, nullptr);
-  std::vector<int64_t> found;
-  for (const auto& episode : trainer.infer_options(demos)) {
-    found.insert(found.end(), episode.begin(), episode.end());
-  }
+  const std::vector<int64_t> found =
+      patrol_options_found(demos, 60, 1, "patrol_em");
   // Demo seeds 11-16 with run seeds 1-6: 1.000 each. Without the
   // nearest-mean rounds EM collapses to one option: 0.50 to 0.53.
   EXPECT_GT(label_agreement(found, truth, 2), 0.9);

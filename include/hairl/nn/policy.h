@@ -128,6 +128,25 @@ class PolicyImpl : public torch::nn::Module {
 };
 using Policy = std::shared_ptr<PolicyImpl>;
 
+// Dropout off for a scope outside gradient steps; the module's training
+// flag comes back as it was when the scope ends (also on an exception).
+class EvalMode {
+ public:
+  explicit EvalMode(torch::nn::Module& module)
+      : module_(module), was_training_(module.is_training()) {
+    module_.eval();
+  }
+  ~EvalMode() {
+    if (was_training_) module_.train();
+  }
+  EvalMode(const EvalMode&) = delete;
+  EvalMode& operator=(const EvalMode&) = delete;
+
+ private:
+  torch::nn::Module& module_;
+  bool was_training_;
+};
+
 // Builds the policy `config.kind` names.
 Policy make_policy(int observation_size, int action_size,
                    const PolicyConfig& config);
