@@ -1,5 +1,5 @@
 # hairl's entry points. Each target installs what is missing and builds first.
-#   make run     the main job (today: the simulator with a scripted demo)
+#   make run     the main job: H-AIRL on Hopper through train.launch, short budget
 #   make test    every test (library gtests and node rostests)
 #   make bench   the benchmarks
 #   make bench-learn  long learning runs (experts), results in bench/results/

@@ -48,22 +48,24 @@ export -f run
 export out csv tool repo
 export demo_steps_hopper=${demo_steps[hopper]} demo_steps_walker2d=${demo_steps[walker2d]}
 
+# H-AIRL first on every task (with the reference demos), the comparison set
+# after: the figures the issue sets targets for come first.
+reference="$repo/../shared/reference/hierairl/Hopper-v2_sample.torch"
 jobs=()
-for task in ${TASKS:-hopper walker2d}; do
-  for algo in ${ALGOS:-hairl option_airl hgail option_gail gail bc}; do
+for algo in ${ALGOS:-hairl option_airl hgail option_gail gail bc}; do
+  for task in ${TASKS:-hopper walker2d}; do
     for seed in ${SEEDS:-0 1 2}; do
       jobs+=("${task}_${algo}_s$seed $task $algo $seed $repo/data/demos/$task.bag")
     done
   done
+  if [ "$algo" = hairl ] && [ -f "$reference" ] && [[ " ${TASKS:-hopper} " == *" hopper "* ]]; then
+    bag="$out/reference_hopper.bag"
+    [ -f "$bag" ] || hairl_import "$reference" "$bag" --task hopper > /dev/null
+    for seed in ${SEEDS:-0 1 2}; do
+      jobs+=("hopper_reference_hairl_s$seed hopper hairl $seed $bag")
+    done
+  fi
 done
-reference="$repo/../shared/reference/hierairl/Hopper-v2_sample.torch"
-if [ -f "$reference" ] && [[ " ${ALGOS:-hairl} " == *" hairl "* ]]; then
-  bag="$out/reference_hopper.bag"
-  [ -f "$bag" ] || hairl_import "$reference" "$bag" --task hopper > /dev/null
-  for seed in ${SEEDS:-0 1 2}; do
-    jobs+=("hopper_reference_hairl_s$seed hopper hairl $seed $bag")
-  done
-fi
 printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c \
   'declare -A demo_steps=([hopper]=$demo_steps_hopper [walker2d]=$demo_steps_walker2d); run "$@"' _
 python3 "$repo/bench/table1_summary.py" "$csv"
