@@ -50,6 +50,10 @@ absorbing: false
 log_std_max_drop: 0.0
 discriminator_every: 3    # iterations between discriminator updates (reference 3)
 discriminator_epochs: 10  # reference 10
+# An update stops before an epoch once the discriminator tells this share of
+# its samples apart (mean of expert and policy accuracy); 1: never (the
+# reference).
+discriminator_max_accuracy: 1.0
 discriminator_minibatch: 256
 discriminator_lr: 1.0e-3  # Adam, reference 1e-3
 discriminator_weight_decay: 3.0e-5  # reference 3e-5

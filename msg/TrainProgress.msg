@@ -12,7 +12,7 @@ float64 eval_return
 float64 eval_std
 float64 best_return        # best evaluation so far (best.pt)
 float64 demo_return        # the training demos' mean return (NaN: no rewards in the bags)
-float64 expert_accuracy    # discriminator, last epoch (NaN when it did not train)
+float64 expert_accuracy    # discriminator, on the update's samples after it (NaN when it did not train)
 float64 policy_accuracy
 float64 discriminator_loss
 float64 posterior_loss

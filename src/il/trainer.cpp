@@ -100,6 +100,8 @@ void TrainerConfig::validate() const {
   require(discriminator_every >= 1 && discriminator_epochs >= 1 &&
               discriminator_minibatch >= 1,
           "discriminator_every, _epochs and _minibatch must be positive");
+  require(discriminator_max_accuracy > 0.5 && discriminator_max_accuracy <= 1,
+          "discriminator_max_accuracy must be in (0.5, 1]");
   require(discriminator_lr > 0 && posterior_lr > 0 && bc_lr > 0,
           "learning rates must be positive");
   require(discriminator_weight_decay >= 0 && gradient_penalty >= 0,
@@ -516,12 +518,34 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
       rollout.terminated.sum().item<double>() / policy_rows;
   const double demo_absorbing =
       static_cast<double>(demo_terminations) / demo_rows;
+  // The share of this update's samples, expert and policy, told apart.
+  const auto accuracy = [&] {
+    torch::NoGradGuard no_grad;
+    torch::Tensor expert_logit = discriminator->forward(
+        demo_normalized, demo_prev, labels, demo_actions);
+    torch::Tensor policy_logit =
+        discriminator->forward(rollout.observations, rollout.prev_options,
+                               rollout.options, limits->clip(rollout.actions));
+    if (airl) {
+      expert_logit = expert_logit - demo_log_pi;
+      policy_logit = policy_logit - policy_log_pi;
+    }
+    return std::make_pair(
+        (expert_logit > 0).to(torch::kDouble).mean().item<double>(),
+        (policy_logit < 0).to(torch::kDouble).mean().item<double>());
+  };
+  const bool gated = config.discriminator_max_accuracy < 1;
   const int64_t batch = config.discriminator_minibatch;
   discriminator->train();
-  double loss_sum = 0, expert_right = 0, policy_right = 0, counted = 0;
+  double loss_sum = 0;
   int batches = 0;
   for (int epoch = 0; epoch < config.discriminator_epochs; ++epoch) {
-    const bool last = epoch + 1 == config.discriminator_epochs;
+    if (gated) {
+      const auto [expert, policy] = accuracy();
+      if ((expert + policy) / 2 >= config.discriminator_max_accuracy) break;
+    }
+    loss_sum = 0;  // the last epoch's mean is reported
+    batches = 0;
     const torch::Tensor policy_order =
         torch::randperm(policy_rows, torch::kLong);
     torch::Tensor demo_order = torch::randperm(demo_rows, torch::kLong);
@@ -580,20 +604,13 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
       discriminator_optimizer->zero_grad();
       loss.backward();
       discriminator_optimizer->step();
-      if (last) {
-        torch::NoGradGuard no_grad;
-        loss_sum += loss.item<double>();
-        ++batches;
-        expert_right += (expert_logit > 0).sum().item<double>();
-        policy_right += (policy_logit < 0).sum().item<double>();
-        counted += size;
-      }
+      loss_sum += loss.item<double>();
+      ++batches;
     }
   }
   discriminator->eval();
-  p.discriminator_loss = loss_sum / std::max(1, batches);
-  p.expert_accuracy = expert_right / counted;
-  p.policy_accuracy = policy_right / counted;
+  p.discriminator_loss = batches > 0 ? loss_sum / batches : NAN;
+  std::tie(p.expert_accuracy, p.policy_accuracy) = accuracy();
 }
 
 torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {

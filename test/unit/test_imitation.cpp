@@ -355,6 +355,41 @@ TEST(Trainer, AnnealsTheLogStdBound) {
   EXPECT_THROW(config.validate(), std::invalid_argument);
 }
 
+// discriminator_max_accuracy stops an update once the discriminator tells
+// that share of its samples apart: a bound near chance stops whole updates
+// (no epoch, so no loss); without it every update trains.
+TEST(Trainer, StopsTheDiscriminatorAtItsAccuracyBound) {
+  const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  for (const double bound : {0.6, 1.0}) {
+    SCOPED_TRACE(bound);
+    // GAIL's discriminator: AIRL's starts near chance under log pi's offset.
+    TrainerConfig config = tiny_config("hgail");
+    config.discriminator_every = 1;
+    config.discriminator_epochs = 5;
+    config.discriminator_max_accuracy = bound;
+    config.iterations = 4;
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR,
+                    fresh_dir("gate" + std::to_string(bound)));
+    std::atomic<bool> stop{false};
+    int stopped = 0;
+    run_training(trainer, stop, [&](const TrainerProgress& p) {
+      ASSERT_TRUE(std::isfinite(p.expert_accuracy));
+      if (std::isnan(p.discriminator_loss)) {
+        ++stopped;
+        EXPECT_GE((p.expert_accuracy + p.policy_accuracy) / 2, bound);
+      }
+    });
+    if (bound < 1) {
+      EXPECT_GE(stopped, 1);
+    } else {
+      EXPECT_EQ(stopped, 0);
+    }
+  }
+  TrainerConfig config;
+  config.discriminator_max_accuracy = 0.5;  // chance: would never train
+  EXPECT_THROW(config.validate(), std::invalid_argument);
+}
+
 TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
   for (const std::string& algo : algorithm_names()) {

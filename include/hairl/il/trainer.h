@@ -62,6 +62,9 @@ struct TrainerConfig {
   bool absorbing = false;
   int discriminator_every = 3;
   int discriminator_epochs = 10;
+  // An update stops before an epoch once the discriminator tells this share of
+  // its samples apart (the mean of expert and policy accuracy); 1: never.
+  double discriminator_max_accuracy = 1.0;
   int discriminator_minibatch = 256;
   double discriminator_lr = 1e-3;
   double discriminator_weight_decay = 3e-5;
@@ -101,6 +104,7 @@ struct TrainerConfig {
     v("log_std_max_drop", log_std_max_drop);
     v("discriminator_every", discriminator_every);
     v("discriminator_epochs", discriminator_epochs);
+    v("discriminator_max_accuracy", discriminator_max_accuracy);
     v("discriminator_minibatch", discriminator_minibatch);
     v("discriminator_lr", discriminator_lr);
     v("discriminator_weight_decay", discriminator_weight_decay);
@@ -133,7 +137,9 @@ struct TrainerProgress {
   bool evaluated = false;
   double eval_return = NAN, eval_std = NAN, best_return = NAN;
   double demo_return = NAN;  // the training demos' mean episode return
-  // The discriminator's last training epoch (NaN when it did not train).
+  // The discriminator's accuracy on the update's samples after it, and its
+  // last epoch's loss (NaN in iterations it did not train, and the loss when
+  // discriminator_max_accuracy stopped it before its first epoch).
   double expert_accuracy = NAN, policy_accuracy = NAN;
   double discriminator_loss = NAN, posterior_loss = NAN, bc_loss = NAN;
   double imitation_reward = NAN;  // mean learned reward of the rollout
