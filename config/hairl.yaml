@@ -46,14 +46,21 @@ absorbing: false
 # How far the low level's log-std upper bound falls, linearly, over the run
 # from policy.log_std_max (0: fixed, as the reference). AIRL's reward
 # f - log pi pays for entropy, so the std sits at its bound all run (measured
-# on Hopper) and the bound is in effect the exploration schedule.
-log_std_max_drop: 0.0
+# on Hopper) and the bound is in effect the exploration schedule: from -1 to
+# -2 here (sigma 0.37 -> 0.14), since the expert's demos are its mean actions.
+log_std_max_drop: 1.0
 discriminator_every: 3    # iterations between discriminator updates (reference 3)
 discriminator_epochs: 10  # reference 10
 # An update stops before an epoch once the discriminator tells this share of
 # its samples apart (mean of expert and policy accuracy); 1: never (the
-# reference).
-discriminator_max_accuracy: 1.0
+# reference). Measured on Hopper (seed 0, 1,000 demo steps, with the two
+# schedules above and below): 1 -> the discriminator wins (accuracy
+# 0.95 / 0.98) and the policy decays from 3,300 to 2,400 after iteration
+# 1,100; 0.8 -> final 3,284 (91.5 % of the demos). With 0.8 it trained only
+# in the first ~200 iterations: the policy's log pi, rising as the std bound
+# falls, then keeps its accuracy above 0.8, and the policy learns against
+# that reward.
+discriminator_max_accuracy: 0.8
 discriminator_minibatch: 256
 discriminator_lr: 1.0e-3  # Adam, reference 1e-3
 discriminator_weight_decay: 3.0e-5  # reference 3e-5
@@ -101,7 +108,9 @@ ppo:
   lr_high: 1.0e-4
   lr_low: 1.0e-4
   lr_critic: 1.0e-4
-  lr_schedule: constant   # linear | constant
+  # linear: to 0 at the last iteration (measured on Hopper, seed 0: final
+  # 2,961 against 2,281 with constant, whose policy drifted late).
+  lr_schedule: linear     # linear | constant
   max_grad_norm: 0.5
   value_clip: 0.0         # relative to the returns' spread; the reference's absolute 0.2 ignores the reward scale
   normalize_observations: true  # running statistics, saved in checkpoints (the reference has none)

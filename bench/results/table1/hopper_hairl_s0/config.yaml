@@ -10,9 +10,10 @@ di_entropy: 0.0001
 airl_reward: "d"
 airl_temperature: 1
 absorbing: false
-log_std_max_drop: 0
+log_std_max_drop: 1
 discriminator_every: 3
 discriminator_epochs: 10
+discriminator_max_accuracy: 0.80000000000000004
 discriminator_minibatch: 256
 discriminator_lr: 0.001
 discriminator_weight_decay: 3.0000000000000001e-05
@@ -54,7 +55,7 @@ ppo:
   lr_high: 0.0001
   lr_low: 0.0001
   lr_critic: 0.0001
-  lr_schedule: "constant"
+  lr_schedule: "linear"
   adam_eps: 1.0000000000000001e-05
   entropy_high: 0
   entropy_low: 0
