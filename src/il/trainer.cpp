@@ -541,8 +541,11 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
   int batches = 0;
   for (int epoch = 0; epoch < config.discriminator_epochs; ++epoch) {
     if (gated) {
-      const auto [expert, policy] = accuracy();
-      if ((expert + policy) / 2 >= config.discriminator_max_accuracy) break;
+      const auto [expert_share, policy_share] = accuracy();
+      if ((expert_share + policy_share) / 2 >=
+          config.discriminator_max_accuracy) {
+        break;
+      }
     }
     loss_sum = 0;  // the last epoch's mean is reported
     batches = 0;
