@@ -33,6 +33,10 @@ airl_reward: d
 # tau in D = exp f / (exp f + pi^tau), so AIRL's reward is f - tau log pi:
 # the weight of the policy's own entropy (the paper and reference: 1).
 airl_temperature: 1.0
+# tau_H, the same weight for the high level's log pi: D = exp f / (exp f +
+# pi_H^tau_H pi_L^tau). 1: the paper; the reward then pays for uncertain
+# option choices too.
+airl_option_temperature: 1.0
 # Learn the reward of the absorbing state that follows a termination (Kostrikov
 # et al., Discriminator-Actor-Critic, 2019): the discriminator scores it like
 # any state (experts that never fall teach it that falling is the policy's

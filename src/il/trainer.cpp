@@ -91,6 +91,7 @@ void TrainerConfig::validate() const {
       "airl_reward is '" + airl_reward +
           "'; expected 'logit', 'd' or 'softplus'");
   require(airl_temperature > 0, "airl_temperature must be positive");
+  require(airl_option_temperature >= 0, "airl_option_temperature must be >= 0");
   require(log_std_max_drop >= 0 &&
               policy.log_std_max - log_std_max_drop > policy.log_std_min,
           "log_std_max_drop must be >= 0 and keep the bound above "
@@ -209,6 +210,9 @@ struct Trainer::State {
   torch::Tensor imitation_rewards(const Rollout& rollout);
   // The policy's reward for a discriminator logit (by algo, airl_reward).
   torch::Tensor reward_of(const torch::Tensor& logit) const;
+  // tau_H log pi_H + tau log pi_L, the policy's term in AIRL's D.
+  torch::Tensor airl_log_pi(const torch::Tensor& log_prob_high,
+                            const torch::Tensor& log_prob_low) const;
   torch::Tensor train_posterior(const Rollout& rollout, TrainerProgress& p);
   void behaviour_cloning(int epochs, torch::optim::Adam& optimizer,
                          const std::string& e_step, TrainerProgress& p);
@@ -506,10 +510,8 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
     torch::NoGradGuard no_grad;
     const PolicyEvaluation ev = hairl::evaluate(
         *policy, demo_normalized, demo_prev, labels, demo_actions);
-    demo_log_pi =
-        config.airl_temperature * (ev.log_prob_high + ev.log_prob_low);
-    policy_log_pi = config.airl_temperature *
-                    (rollout.log_prob_high + rollout.log_prob_low);
+    demo_log_pi = airl_log_pi(ev.log_prob_high, ev.log_prob_low);
+    policy_log_pi = airl_log_pi(rollout.log_prob_high, rollout.log_prob_low);
   }
   const int64_t policy_rows = rollout.observations.size(0);
   const int64_t demo_rows = demo_normalized.size(0);
@@ -518,6 +520,8 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
       rollout.terminated.sum().item<double>() / policy_rows;
   const double demo_absorbing =
       static_cast<double>(demo_terminations) / demo_rows;
+  // The discriminator sees the executed actions.
+  const torch::Tensor policy_actions = limits->clip(rollout.actions);
   // The share of this update's samples, expert and policy, told apart.
   const auto accuracy = [&] {
     torch::NoGradGuard no_grad;
@@ -525,7 +529,7 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
         demo_normalized, demo_prev, labels, demo_actions);
     torch::Tensor policy_logit =
         discriminator->forward(rollout.observations, rollout.prev_options,
-                               rollout.options, limits->clip(rollout.actions));
+                               rollout.options, policy_actions);
     if (airl) {
       expert_logit = expert_logit - demo_log_pi;
       policy_logit = policy_logit - policy_log_pi;
@@ -534,18 +538,19 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
         (expert_logit > 0).to(torch::kDouble).mean().item<double>(),
         (policy_logit < 0).to(torch::kDouble).mean().item<double>());
   };
+  // Gated, the accuracy is measured before each epoch; the last measure is
+  // the update's result.
   const bool gated = config.discriminator_max_accuracy < 1;
+  std::pair<double, double> shares;
+  if (gated) shares = accuracy();
   const int64_t batch = config.discriminator_minibatch;
   discriminator->train();
   double loss_sum = 0;
   int batches = 0;
   for (int epoch = 0; epoch < config.discriminator_epochs; ++epoch) {
-    if (gated) {
-      const auto [expert_share, policy_share] = accuracy();
-      if ((expert_share + policy_share) / 2 >=
-          config.discriminator_max_accuracy) {
-        break;
-      }
+    if (gated && (shares.first + shares.second) / 2 >=
+                     config.discriminator_max_accuracy) {
+      break;
     }
     loss_sum = 0;  // the last epoch's mean is reported
     batches = 0;
@@ -579,11 +584,11 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
       const torch::Tensor expert_f =
           discriminator->forward(expert_obs, demo_prev.index_select(0, ei),
                                  labels.index_select(0, ei), expert_act);
-      const torch::Tensor policy_f = discriminator->forward(
-          rollout.observations.index_select(0, pi),
-          rollout.prev_options.index_select(0, pi),
-          rollout.options.index_select(0, pi),
-          limits->clip(rollout.actions.index_select(0, pi)));
+      const torch::Tensor policy_f =
+          discriminator->forward(rollout.observations.index_select(0, pi),
+                                 rollout.prev_options.index_select(0, pi),
+                                 rollout.options.index_select(0, pi),
+                                 policy_actions.index_select(0, pi));
       torch::Tensor expert_logit = expert_f, policy_logit = policy_f;
       if (airl) {
         expert_logit = expert_f - demo_log_pi.index_select(0, ei);
@@ -610,10 +615,12 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
       loss_sum += loss.item<double>();
       ++batches;
     }
+    if (gated) shares = accuracy();
   }
   discriminator->eval();
+  if (!gated) shares = accuracy();
   p.discriminator_loss = batches > 0 ? loss_sum / batches : NAN;
-  std::tie(p.expert_accuracy, p.policy_accuracy) = accuracy();
+  std::tie(p.expert_accuracy, p.policy_accuracy) = shares;
 }
 
 torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
@@ -625,8 +632,7 @@ torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
   const torch::Tensor logit =
       algo.imitation == "gail"
           ? f
-          : f - config.airl_temperature *
-                    (rollout.log_prob_high + rollout.log_prob_low);
+          : f - airl_log_pi(rollout.log_prob_high, rollout.log_prob_low);
   torch::Tensor rewards = reward_of(logit);
   if (config.absorbing) {
     // A terminal step's value: the absorbing state's reward forever after.
@@ -636,6 +642,13 @@ torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
                             reward_of(discriminator->absorbing());
   }
   return rewards;
+}
+
+torch::Tensor Trainer::State::airl_log_pi(
+    const torch::Tensor& log_prob_high,
+    const torch::Tensor& log_prob_low) const {
+  return config.airl_option_temperature * log_prob_high +
+         config.airl_temperature * log_prob_low;
 }
 
 torch::Tensor Trainer::State::reward_of(const torch::Tensor& logit) const {

@@ -277,6 +277,15 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
     EXPECT_NE(std::string(e.what()).find("softplus"), std::string::npos);
   }
   c = TrainerConfig();
+  c.airl_option_temperature = -1;
+  try {
+    c.validate();
+    FAIL() << "a negative airl_option_temperature was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("airl_option_temperature"),
+              std::string::npos);
+  }
+  c = TrainerConfig();
   c.final_episodes = 0;
   EXPECT_THROW(c.validate(), std::invalid_argument);
   EXPECT_THROW(read_trainer_config(Config::from_string("itrations: 3")),

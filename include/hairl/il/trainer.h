@@ -53,6 +53,9 @@ struct TrainerConfig {
   // tau in D = exp f / (exp f + pi^tau): the weight of the policy's
   // entropy in AIRL's reward f - tau log pi (the paper: 1).
   double airl_temperature = 1.0;
+  // The same weight for the high level's log pi (the option choice's
+  // entropy); 0: the reward does not pay for uncertain option choices.
+  double airl_option_temperature = 1.0;
   // The low level's log-std bound falls linearly by this much over the run,
   // from policy.log_std_max (0: fixed). AIRL's -log pi term holds the std
   // at its bound, so the bound is the exploration schedule.
@@ -100,6 +103,7 @@ struct TrainerConfig {
     v("di_entropy", di_entropy);
     v("airl_reward", airl_reward);
     v("airl_temperature", airl_temperature);
+    v("airl_option_temperature", airl_option_temperature);
     v("absorbing", absorbing);
     v("log_std_max_drop", log_std_max_drop);
     v("discriminator_every", discriminator_every);
