@@ -35,7 +35,9 @@ airl_reward: d
 airl_temperature: 1.0
 # tau_H, the same weight for the high level's log pi: D = exp f / (exp f +
 # pi_H^tau_H pi_L^tau). 1: the paper; the reward then pays for uncertain
-# option choices too.
+# option choices too. 0 measured worse (Hopper seed 1: confident options,
+# training returns fell to ~1,700 by iteration 1,000; Walker2d seed 0 stood
+# still), so the option entropy it pays for helps training.
 airl_option_temperature: 1.0
 # Learn the reward of the absorbing state that follows a termination (Kostrikov
 # et al., Discriminator-Actor-Critic, 2019): the discriminator scores it like
