@@ -415,14 +415,19 @@ const RunFiles& Trainer::files() const { return s_->files; }
 int Trainer::iteration() const { return s_->iteration; }
 Policy Trainer::policy() const { return s_->policy; }
 
-EpisodeStats Trainer::evaluate(int episodes, bool deterministic) const {
+EpisodeStats Trainer::evaluate(int episodes, ActMode mode) const {
   return evaluate_policy(*s_->policy, s_->model, s_->task, episodes,
-                         derive_seed(s_->config.seed, kReportSeedStream),
-                         deterministic);
+                         derive_seed(s_->config.seed, kReportSeedStream), mode);
 }
 
-EpisodeStats Trainer::report(int episodes) const {
-  const EpisodeStats stats = evaluate(episodes, true);
+Trainer::Report Trainer::report(int episodes) const {
+  Report report;
+  report.deterministic = evaluate(episodes, ActMode::kDeterministic);
+  if (s_->policy->num_options() > 1) {
+    report.sampled_options = evaluate(episodes, ActMode::kSampledOptions);
+  }
+  const EpisodeStats& stats = report.deterministic;
+  const EpisodeStats& sampled = report.sampled_options;
   const State& s = *s_;
   write_atomically(s.files.result, [&](const std::string& path) {
     std::ofstream out(path);
@@ -435,10 +440,16 @@ EpisodeStats Trainer::report(int episodes) const {
         << "\nbest_eval_return: " << s.best_return
         << "\nfinal_episodes: " << stats.returns.size()
         << "\nfinal_mean: " << stats.mean() << "\nfinal_std: " << stats.std()
-        << "\nfinal_min: " << stats.min() << "\nfinal_max: " << stats.max()
-        << "\npolicy: " << s.files.policy << "\n";
+        << "\nfinal_min: " << stats.min() << "\nfinal_max: " << stats.max();
+    if (!sampled.returns.empty()) {
+      out << "\nsampled_options_mean: " << sampled.mean()
+          << "\nsampled_options_std: " << sampled.std()
+          << "\nsampled_options_min: " << sampled.min()
+          << "\nsampled_options_max: " << sampled.max();
+    }
+    out << "\npolicy: " << s.files.policy << "\n";
   });
-  return stats;
+  return report;
 }
 
 std::vector<std::vector<int64_t>> Trainer::infer_options(
@@ -784,7 +795,8 @@ TrainerProgress Trainer::iterate() {
     const auto phase = Clock::now();
     const EpisodeStats eval =
         evaluate_policy(*s.policy, s.model, s.task, s.config.eval_episodes,
-                        derive_seed(s.config.seed, kSelectionSeedStream), true);
+                        derive_seed(s.config.seed, kSelectionSeedStream),
+                        ActMode::kDeterministic);
     p.time_evaluation = since(phase);
     p.evaluated = true;
     p.eval_return = eval.mean();

@@ -153,8 +153,20 @@ torch::Tensor gaussian_entropy(const GaussianParams& params) {
   return (params.log_std + 0.5 * (1.0 + std::log(2 * M_PI))).sum(-1);
 }
 
+const char* act_mode_name(ActMode mode) {
+  switch (mode) {
+    case ActMode::kSampled:
+      return "sampled";
+    case ActMode::kDeterministic:
+      return "deterministic";
+    case ActMode::kSampledOptions:
+      return "sampled_options";
+  }
+  return "";
+}
+
 PolicyAction act(PolicyImpl& policy, const torch::Tensor& normalized,
-                 const torch::Tensor& prev_option, bool deterministic,
+                 const torch::Tensor& prev_option, ActMode mode,
                  int locked_option, c10::optional<at::Generator> generator) {
   torch::NoGradGuard no_grad;
   const EvalMode eval_mode(policy);
@@ -164,7 +176,7 @@ PolicyAction act(PolicyImpl& policy, const torch::Tensor& normalized,
   out.option_probs = log_probs.exp();
   if (locked_option >= 0) {
     out.option = torch::full({normalized.size(0)}, locked_option, torch::kLong);
-  } else if (deterministic) {
+  } else if (mode == ActMode::kDeterministic) {
     out.option = log_probs.argmax(-1);
   } else {
     // Exactly softmax(logits), by inverse-CDF sampling (the reference's
@@ -180,7 +192,7 @@ PolicyAction act(PolicyImpl& policy, const torch::Tensor& normalized,
   const GaussianParams gaussian =
       policy.action_distribution(normalized, out.option);
   out.action =
-      deterministic
+      mode != ActMode::kSampled
           ? gaussian.mean
           : gaussian.mean + gaussian.log_std.exp() *
                                 torch::randn(gaussian.mean.sizes(), generator,

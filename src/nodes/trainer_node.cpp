@@ -181,10 +181,10 @@ class Training {
                             publish(p, false, true, "");
                           });
       if (trainer->done()) {
-        const hairl::EpisodeStats stats = trainer->report(
-            eval_episodes_ > 0 ? eval_episodes_
-                               : trainer->config().final_episodes);
-        message = summary(*trainer, stats);
+        message = summary(
+            *trainer, trainer->report(eval_episodes_ > 0
+                                          ? eval_episodes_
+                                          : trainer->config().final_episodes));
       } else {
         message = "stopped at iteration " +
                   std::to_string(trainer->iteration()) +
@@ -202,13 +202,21 @@ class Training {
   }
 
   static std::string summary(const hairl::Trainer& trainer,
-                             const hairl::EpisodeStats& stats) {
+                             const hairl::Trainer::Report& report) {
     const hairl::TrainerConfig& c = trainer.config();
     const hairl::RunFiles& f = trainer.files();
-    const double mean_length =
-        std::accumulate(stats.lengths.begin(), stats.lengths.end(), 0.0) /
-        std::max<size_t>(1, stats.lengths.size());
+    const hairl::EpisodeStats& stats = report.deterministic;
     char line[512];
+    const auto row = [&line](const std::string& name,
+                             const hairl::EpisodeStats& s) {
+      const double mean_length =
+          std::accumulate(s.lengths.begin(), s.lengths.end(), 0.0) /
+          std::max<size_t>(1, s.lengths.size());
+      std::snprintf(line, sizeof(line),
+                    "  %-28s %10.1f %9.1f %9.1f %9.1f %8.0f\n", name.c_str(),
+                    s.mean(), s.std(), s.min(), s.max(), mean_length);
+      return std::string(line);
+    };
     std::string text = c.algo + " on " + c.task + " (seed " +
                        std::to_string(c.seed) + ") finished " +
                        std::to_string(trainer.iteration()) + " iterations\n";
@@ -216,12 +224,9 @@ class Training {
                   "evaluation (deterministic)", "mean", "std", "min", "max",
                   "length");
     text += line;
-    std::snprintf(
-        line, sizeof(line), "  %-28s %10.1f %9.1f %9.1f %9.1f %8.0f\n",
-        ("final policy, " + std::to_string(stats.returns.size()) + " episodes")
-            .c_str(),
-        stats.mean(), stats.std(), stats.min(), stats.max(), mean_length);
-    text += line;
+    text += row(
+        "final policy, " + std::to_string(stats.returns.size()) + " episodes",
+        stats);
     if (std::isfinite(trainer.demo_return())) {
       std::snprintf(line, sizeof(line),
                     "  %-28s %10.1f   (final / demos: %.1f %%)\n",
@@ -232,6 +237,10 @@ class Training {
     std::snprintf(line, sizeof(line), "  %-28s %10.1f\n",
                   "best periodic evaluation", trainer.best_return());
     text += line;
+    // Beside the result, not in place of it (see ActMode).
+    if (!report.sampled_options.returns.empty()) {
+      text += row("options sampled, mean actions", report.sampled_options);
+    }
     text += "  checkpoint " + f.policy + " (best: " + f.best + ")\n";
     text += "  metrics    " + f.metrics + "\n";
     text += "  curve      " + f.curve + "\n";
@@ -301,10 +310,13 @@ class Training {
         req.episodes == 0 ? 10 : static_cast<int>(req.episodes);
     const uint64_t seed =
         static_cast<uint64_t>(req.seed >= 0 ? req.seed : defaults_.seed);
+    const hairl::ActMode mode = !req.deterministic ? hairl::ActMode::kSampled
+                                : req.sample_options
+                                    ? hairl::ActMode::kSampledOptions
+                                    : hairl::ActMode::kDeterministic;
     try {
-      const hairl::CheckpointEvaluation evaluation =
-          hairl::evaluate_checkpoint(path, models_dir(), episodes, seed,
-                                     req.deterministic, !req.bag.empty());
+      const hairl::CheckpointEvaluation evaluation = hairl::evaluate_checkpoint(
+          path, models_dir(), episodes, seed, mode, !req.bag.empty());
       const hairl::EpisodeStats& stats = evaluation.stats;
       if (!req.bag.empty()) {
         hairl::write_demo_bag(req.bag, evaluation.episodes,
@@ -321,8 +333,8 @@ class Training {
       char text[256];
       std::snprintf(text, sizeof(text),
                     "%d %s episodes of %s: %.1f +- %.1f (min %.1f, max %.1f)",
-                    episodes, req.deterministic ? "deterministic" : "sampled",
-                    path.c_str(), res.mean, res.std, res.min, res.max);
+                    episodes, hairl::act_mode_name(mode), path.c_str(),
+                    res.mean, res.std, res.min, res.max);
       res.message = text;
       if (!req.bag.empty()) res.message += "; episodes in " + req.bag;
     } catch (const std::exception& e) {

@@ -95,7 +95,8 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
     const torch::Tensor raw = to_tensor(batch_.observations());
     if (update_normalizer) policy.update_normalizer(raw);
     const torch::Tensor normalized = policy.normalize(raw);
-    const PolicyAction a = act(policy, normalized, prev_options_, false);
+    const PolicyAction a =
+        act(policy, normalized, prev_options_, ActMode::kSampled);
     const torch::Tensor q = policy.option_values(normalized);
     torch::Tensor sent = a.action;
     if (clip_actions) sent = limits_.clip(sent);

@@ -37,7 +37,7 @@ double EpisodeStats::max() const {
 
 EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                              std::shared_ptr<const Task> task, int episodes,
-                             uint64_t seed, bool deterministic,
+                             uint64_t seed, ActMode mode,
                              std::vector<DemoEpisode>* record) {
   // All episodes at once, one batched policy call per step.
   const ControlRange range = control_range(*model);
@@ -70,7 +70,7 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                   raw.data_ptr<double>() + r * obs_size);
     }
     const PolicyAction a =
-        act(policy, policy.normalize(raw), prev, deterministic, -1, generator);
+        act(policy, policy.normalize(raw), prev, mode, -1, generator);
     const torch::Tensor chosen = a.action.to(torch::kDouble).contiguous();
     std::vector<int> still;
     std::vector<int64_t> kept;
@@ -122,7 +122,7 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
 CheckpointEvaluation evaluate_checkpoint(const std::string& path,
                                          const std::string& model_dir,
                                          int episodes, uint64_t seed,
-                                         bool deterministic, bool record) {
+                                         ActMode mode, bool record) {
   const PolicyCheckpoint checkpoint = load_policy(path);
   std::shared_ptr<const Task> task = make_task(checkpoint.task);
   ModelPtr model = load_model(model_dir + "/" + task->model_file());
@@ -133,9 +133,9 @@ CheckpointEvaluation evaluate_checkpoint(const std::string& path,
   result.episodes.task = checkpoint.task;
   result.episodes.observation_size = checkpoint.policy->observation_size();
   result.episodes.action_size = checkpoint.policy->action_size();
-  result.stats = evaluate_policy(*checkpoint.policy, model, task, episodes,
-                                 seed, deterministic,
-                                 record ? &result.episodes.episodes : nullptr);
+  result.stats =
+      evaluate_policy(*checkpoint.policy, model, task, episodes, seed, mode,
+                      record ? &result.episodes.episodes : nullptr);
   return result;
 }
 

@@ -105,7 +105,8 @@ ExpertResult train_expert(
     if (p.evaluated) {
       const EpisodeStats eval =
           evaluate_policy(*policy, model, task, config.eval_episodes,
-                          derive_seed(config.seed, kSelectionSeedStream), true);
+                          derive_seed(config.seed, kSelectionSeedStream),
+                          ActMode::kDeterministic);
       p.eval_return = eval.mean();
       p.eval_std = eval.std();
       if (p.eval_return > p.best_return) {
@@ -127,9 +128,9 @@ ExpertResult train_expert(
   result.env_steps = p.env_steps;
   result.seconds = p.seconds;
   PolicyCheckpoint best = load_policy(best_path);
-  result.final_eval =
-      evaluate_policy(*best.policy, model, task, config.eval_episodes,
-                      derive_seed(config.seed, kReportSeedStream), true);
+  result.final_eval = evaluate_policy(
+      *best.policy, model, task, config.eval_episodes,
+      derive_seed(config.seed, kReportSeedStream), ActMode::kDeterministic);
   return result;
 }
 

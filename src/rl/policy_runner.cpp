@@ -56,9 +56,10 @@ Decision PolicyRunner::act(const Eigen::VectorXd& observation) {
                        {1, observation.size()}, torch::kDouble);
   // The runner's own random stream: deployment is reproducible from its
   // seed, whatever else in the process draws random numbers.
-  const PolicyAction a =
-      hairl::act(policy, policy.normalize(raw), impl_->prev_option,
-                 impl_->deterministic, impl_->locked_option, impl_->generator);
+  const PolicyAction a = hairl::act(
+      policy, policy.normalize(raw), impl_->prev_option,
+      impl_->deterministic ? ActMode::kDeterministic : ActMode::kSampled,
+      impl_->locked_option, impl_->generator);
   impl_->prev_option = a.option;
   Decision d;
   const torch::Tensor action = a.action.to(torch::kDouble).contiguous();

@@ -1,10 +1,13 @@
 // hairl_evaluate: a policy checkpoint's return on its task, without ROS
 // running (the same evaluation as trainer_node's ~evaluate).
 //
-//   hairl_evaluate POLICY.pt [--episodes N] [--seed N] [--sampled]
-//                  [--bag OUT.bag] [--models DIR]
+//   hairl_evaluate POLICY.pt [--episodes N] [--seed N]
+//                  [--sampled | --sampled-options] [--bag OUT.bag]
+//                  [--models DIR]
 //
-// Prints each episode's return and length, then mean +- std, min and max.
+// Deterministic (argmax option, mean action) unless --sampled (both levels
+// sampled) or --sampled-options (options sampled, mean actions). Prints each
+// episode's return and length, then mean +- std, min and max.
 #include <cstdio>
 #include <string>
 
@@ -16,7 +19,8 @@ namespace {
 int usage() {
   std::fprintf(stderr,
                "usage: hairl_evaluate POLICY.pt [--episodes N] [--seed N] "
-               "[--sampled] [--bag OUT.bag] [--models DIR]\n");
+               "[--sampled | --sampled-options] [--bag OUT.bag] "
+               "[--models DIR]\n");
   return 2;
 }
 }  // namespace
@@ -26,13 +30,14 @@ int main(int argc, char** argv) {
   const std::string path = argv[1];
   int episodes = 20;
   uint64_t seed = 0;
-  bool deterministic = true;
+  hairl::ActMode mode = hairl::ActMode::kDeterministic;
   std::string bag, models = HAIRL_MODEL_DIR;
   try {
     for (int i = 2; i < argc; ++i) {
       const std::string flag = argv[i];
-      if (flag == "--sampled") {
-        deterministic = false;
+      if (flag == "--sampled" || flag == "--sampled-options") {
+        mode = flag == "--sampled" ? hairl::ActMode::kSampled
+                                   : hairl::ActMode::kSampledOptions;
         continue;
       }
       if (i + 1 >= argc) return usage();
@@ -51,16 +56,15 @@ int main(int argc, char** argv) {
       }
     }
     const hairl::CheckpointEvaluation evaluation = hairl::evaluate_checkpoint(
-        path, models, episodes, seed, deterministic, !bag.empty());
+        path, models, episodes, seed, mode, !bag.empty());
     const hairl::EpisodeStats& stats = evaluation.stats;
     for (size_t i = 0; i < stats.returns.size(); ++i) {
       std::printf("episode %3zu  return %8.1f  length %4d\n", i,
                   stats.returns[i], stats.lengths[i]);
     }
     std::printf("%d %s episodes of %s: %.1f +- %.1f (min %.1f, max %.1f)\n",
-                episodes, deterministic ? "deterministic" : "sampled",
-                path.c_str(), stats.mean(), stats.std(), stats.min(),
-                stats.max());
+                episodes, hairl::act_mode_name(mode), path.c_str(),
+                stats.mean(), stats.std(), stats.min(), stats.max());
     if (!bag.empty()) {
       hairl::write_demo_bag(bag, evaluation.episodes, evaluation.control_period,
                             "evaluation of " + path);

@@ -129,8 +129,9 @@ int main(int argc, char** argv) {
           trainer->iteration(), trainer->files().folder.c_str());
       return 0;
     }
-    const hairl::EpisodeStats final_eval =
+    const hairl::Trainer::Report report =
         trainer->report(trainer->config().final_episodes);
+    const hairl::EpisodeStats& final_eval = report.deterministic;
     std::printf(
         "hairl_train done: final policy %.1f +- %.1f (min %.1f, max %.1f) over "
         "%zu episodes; demos %.1f; best evaluation %.1f\n"
@@ -139,6 +140,10 @@ int main(int argc, char** argv) {
         final_eval.returns.size(), trainer->demo_return(),
         trainer->best_return(), trainer->files().policy.c_str(),
         trainer->files().metrics.c_str(), trainer->files().curve.c_str());
+    if (!report.sampled_options.returns.empty()) {
+      std::printf("  options sampled, mean actions: %.1f +- %.1f\n",
+                  report.sampled_options.mean(), report.sampled_options.std());
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hairl_train: %s\n", e.what());
     return 1;

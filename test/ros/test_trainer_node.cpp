@@ -110,6 +110,14 @@ TEST(TrainerNode, EvaluatesTheRunsPolicyAndRecordsABag) {
   EXPECT_EQ(recorded.episodes[0].length(), srv.response.lengths[0]);
   EXPECT_NEAR(recorded.episodes[0].total_reward(), srv.response.returns[0],
               1e-6);
+  // Options sampled with mean actions: the message names the mode.
+  srv.request.sample_options = true;
+  srv.request.bag = "";
+  ASSERT_TRUE(ros::service::call("/trainer_node/evaluate", srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  EXPECT_NE(srv.response.message.find("sampled_options"), std::string::npos)
+      << srv.response.message;
+  srv.request.sample_options = false;
   // A damaged checkpoint gets a message naming it, and the node lives on.
   const std::string bad = root + "/bad.pt";
   std::ofstream(bad) << "not a checkpoint";

@@ -57,9 +57,10 @@ TEST_F(CheckpointTest, RoundTripKeepsEverything) {
   EXPECT_EQ(loaded.policy->num_options(), 3);
   const torch::Tensor obs = torch::randn({5, 4});
   const torch::Tensor prev = torch::tensor({0, 1, 2, 3, 3}, torch::kLong);
-  const PolicyAction a = act(*policy_, policy_->normalize(obs), prev, true);
-  const PolicyAction b =
-      act(*loaded.policy, loaded.policy->normalize(obs), prev, true);
+  const PolicyAction a =
+      act(*policy_, policy_->normalize(obs), prev, ActMode::kDeterministic);
+  const PolicyAction b = act(*loaded.policy, loaded.policy->normalize(obs),
+                             prev, ActMode::kDeterministic);
   EXPECT_TRUE(a.action.equal(b.action));
   EXPECT_TRUE(a.option_probs.equal(b.option_probs));
   EXPECT_NO_THROW(check_compatible(loaded, path_, "hopper", 4, 2));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "hairl/il/estep.h"
 #include "hairl/il/trainer.h"
@@ -428,6 +429,18 @@ TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
     }
     EXPECT_EQ(trainer.policy()->num_options(),
               algorithm(algo).hierarchical ? 4 : 1);
+    // An option policy's report has the sampled-options figures beside the
+    // deterministic ones; a flat policy's has no options to sample.
+    const Trainer::Report report = trainer.report(2);
+    EXPECT_EQ(report.deterministic.returns.size(), 2u);
+    std::ifstream result(trainer.files().result);
+    const std::string text((std::istreambuf_iterator<char>(result)),
+                           std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("final_mean: "), std::string::npos);
+    const bool hierarchical = algorithm(algo).hierarchical;
+    EXPECT_EQ(report.sampled_options.returns.size(), hierarchical ? 2u : 0u);
+    EXPECT_EQ(text.find("sampled_options_mean: ") != std::string::npos,
+              hierarchical);
   }
 }
 

@@ -145,7 +145,7 @@ TEST(Policy, OptionsAreSampledExactlyFromTheSoftmax) {
   const int draws = 100000;
   const torch::Tensor obs = torch::randn({1, kObs}).expand({draws, kObs});
   const torch::Tensor prev = torch::full({draws}, 1, torch::kLong);
-  const PolicyAction a = act(*policy, obs, prev, false);
+  const PolicyAction a = act(*policy, obs, prev, ActMode::kSampled);
   const torch::Tensor probs = a.option_probs[0].to(torch::kDouble);
   const torch::Tensor counts =
       torch::bincount(a.option, {}, kOptions).to(torch::kDouble);
@@ -161,13 +161,34 @@ TEST(Policy, DeterministicModeTakesArgmaxOptionAndMeanAction) {
   auto policy = make_policy(kObs, kAct, small_config());
   const torch::Tensor obs = torch::randn({16, kObs});
   const torch::Tensor prev = torch::full({16}, kOptions, torch::kLong);
-  const PolicyAction a = act(*policy, obs, prev, true);
+  const PolicyAction a = act(*policy, obs, prev, ActMode::kDeterministic);
   EXPECT_TRUE(a.option.equal(a.option_probs.argmax(-1)));
   torch::NoGradGuard no_grad;
   EXPECT_TRUE(torch::allclose(a.action,
                               policy->action_distribution(obs, a.option).mean));
-  const PolicyAction locked = act(*policy, obs, prev, true, 2);
+  const PolicyAction locked =
+      act(*policy, obs, prev, ActMode::kDeterministic, 2);
   EXPECT_TRUE((locked.option == 2).all().item<bool>());
+}
+
+TEST(Policy, SampledOptionsModeDrawsTheOptionAndTakesItsMeanAction) {
+  torch::manual_seed(8);
+  auto policy = make_policy(kObs, kAct, small_config());
+  const int draws = 4000;
+  const torch::Tensor obs = torch::randn({1, kObs}).expand({draws, kObs});
+  const torch::Tensor prev = torch::full({draws}, 1, torch::kLong);
+  const PolicyAction a = act(*policy, obs, prev, ActMode::kSampledOptions);
+  // Every option is drawn about as often as its probability says (which
+  // the argmax alone would not be).
+  ASSERT_LT(a.option_probs[0].max().item<double>(), 0.9);
+  const torch::Tensor share =
+      torch::bincount(a.option, {}, kOptions).to(torch::kDouble) / draws;
+  EXPECT_TRUE(
+      torch::allclose(share, a.option_probs[0].to(torch::kDouble), 0, 0.03))
+      << share << a.option_probs[0];
+  torch::NoGradGuard no_grad;
+  EXPECT_TRUE(torch::allclose(a.action,
+                              policy->action_distribution(obs, a.option).mean));
 }
 
 TEST(Policy, DropoutIsOffOutsideGradientSteps) {
@@ -176,8 +197,8 @@ TEST(Policy, DropoutIsOffOutsideGradientSteps) {
   policy->train();
   const torch::Tensor obs = torch::randn({32, kObs});
   const torch::Tensor prev = torch::zeros({32}, torch::kLong);
-  const PolicyAction a = act(*policy, obs, prev, true);
-  const PolicyAction b = act(*policy, obs, prev, true);
+  const PolicyAction a = act(*policy, obs, prev, ActMode::kDeterministic);
+  const PolicyAction b = act(*policy, obs, prev, ActMode::kDeterministic);
   EXPECT_TRUE(a.option_probs.equal(b.option_probs));
   EXPECT_TRUE(policy->is_training());  // act() restores the mode
   const torch::Tensor option = torch::zeros({32}, torch::kLong);
@@ -208,7 +229,7 @@ TEST(Policy, FlatPolicyIsTheOneOptionCase) {
   EXPECT_TRUE(policy->high_level_parameters().empty());
   const torch::Tensor obs = torch::randn({4, kObs});
   const PolicyAction a =
-      act(*policy, obs, torch::ones({4}, torch::kLong), false);
+      act(*policy, obs, torch::ones({4}, torch::kLong), ActMode::kSampled);
   EXPECT_TRUE((a.option == 0).all().item<bool>());
   EXPECT_TRUE(torch::allclose(a.log_prob_high, torch::zeros({4})));
   torch::NoGradGuard no_grad;

@@ -101,12 +101,16 @@ double train_point(const std::string& kind, uint64_t seed, int iterations,
   Ppo ppo(policy, ppo_config);
   Collector collector(f.model, f.task, ppo_config.envs, seed);
   if (before)
-    *before = evaluate_policy(*policy, f.model, f.task, 10, 99, true).mean();
+    *before = evaluate_policy(*policy, f.model, f.task, 10, 99,
+                              ActMode::kDeterministic)
+                  .mean();
   for (int it = 0; it < iterations; ++it) {
     const Rollout r = collector.collect(*policy, ppo_config.steps, true, true);
     ppo.update(r, r.env_rewards, double(it) / iterations);
   }
-  return evaluate_policy(*policy, f.model, f.task, 10, 99, true).mean();
+  return evaluate_policy(*policy, f.model, f.task, 10, 99,
+                         ActMode::kDeterministic)
+      .mean();
 }
 
 // Measured over seeds 0-7 for each kind (30 iterations): untrained

@@ -184,10 +184,16 @@ class Trainer {
   int iteration() const;
   Policy policy() const;
   // The current policy on fresh evaluation seeds (apart from training's).
-  EpisodeStats evaluate(int episodes, bool deterministic) const;
-  // The final report: evaluate(episodes, true), written to result.yaml
-  // with the run's figures.
-  EpisodeStats report(int episodes) const;
+  EpisodeStats evaluate(int episodes, ActMode mode) const;
+  // The final report, written to result.yaml with the run's figures: the
+  // deterministic evaluation (the run's result) and, for an option policy,
+  // the one with sampled options and mean actions beside it (empty for a
+  // flat policy).
+  struct Report {
+    EpisodeStats deterministic;
+    EpisodeStats sampled_options;
+  };
+  Report report(int episodes) const;
   // The options the current policy sees in `demos` (Viterbi), one label
   // per step of each episode. Throws std::invalid_argument for demos of
   // other sizes.

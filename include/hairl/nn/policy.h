@@ -161,12 +161,21 @@ struct PolicyAction {
   torch::Tensor option_probs;   // (B, N)
   torch::Tensor option_values;  // (B, N) Q(S, .)
 };
-// Samples exactly from softmax(logits) and the Gaussian, or takes the
-// argmax option and the mean action when `deterministic`. Runs without
-// gradient and with dropout off. Draws from `generator`, or from LibTorch's
-// default generator when none is given.
+// How act() decides. kSampled: both levels drawn exactly (training).
+// kDeterministic: the argmax option and the mean action (the paper's
+// evaluation). kSampledOptions: the option drawn, the mean action: an SA
+// policy whose switches each have a probability below one half never takes
+// them under the argmax and locks into one option; this follows the option
+// sequences it was trained on, without the action noise.
+enum class ActMode { kSampled, kDeterministic, kSampledOptions };
+// "sampled", "deterministic" or "sampled_options".
+const char* act_mode_name(ActMode mode);
+
+// Samples exactly from softmax(logits) (inverse CDF) and the Gaussian, or as
+// `mode` says. Runs without gradient and with dropout off. Draws from
+// `generator`, or from LibTorch's default generator when none is given.
 PolicyAction act(PolicyImpl& policy, const torch::Tensor& normalized,
-                 const torch::Tensor& prev_option, bool deterministic,
+                 const torch::Tensor& prev_option, ActMode mode,
                  int locked_option = -1,
                  c10::optional<at::Generator> generator = c10::nullopt);
 

@@ -22,14 +22,14 @@ struct EpisodeStats {
 
 // Runs `episodes` whole episodes side by side; episode i starts from Env
 // seed derive_seed(seed, i), so a result is reproducible and independent of
-// the training environments. Deterministic: argmax option and mean action;
-// otherwise sampled from a generator of its own, seeded by `seed` (a
-// training run's random stream is left alone). Actions are clipped to the
+// the training environments. Whatever `mode` samples is drawn from a
+// generator of its own, seeded by `seed` (a training run's random stream is
+// left alone). Actions are clipped to the
 // control range, as in training. With `record`, the episodes (observations,
 // the actions sent, options, rewards) are appended to it.
 EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                              std::shared_ptr<const Task> task, int episodes,
-                             uint64_t seed, bool deterministic,
+                             uint64_t seed, ActMode mode,
                              std::vector<DemoEpisode>* record = nullptr);
 
 // A policy file evaluated on the task it was trained for.
@@ -44,6 +44,6 @@ struct CheckpointEvaluation {
 CheckpointEvaluation evaluate_checkpoint(const std::string& path,
                                          const std::string& model_dir,
                                          int episodes, uint64_t seed,
-                                         bool deterministic, bool record);
+                                         ActMode mode, bool record);
 
 }  // namespace hairl
