@@ -220,13 +220,17 @@ class Training {
     std::string text = c.algo + " on " + c.task + " (seed " +
                        std::to_string(c.seed) + ") finished " +
                        std::to_string(trainer.iteration()) + " iterations\n";
-    std::snprintf(line, sizeof(line), "  %-28s %10s %9s %9s %9s %8s\n",
-                  "evaluation (deterministic)", "mean", "std", "min", "max",
-                  "length");
+    std::snprintf(
+        line, sizeof(line), "  %-28s %10s %9s %9s %9s %8s\n",
+        ("final policy, " + std::to_string(stats.returns.size()) + " episodes")
+            .c_str(),
+        "mean", "std", "min", "max", "length");
     text += line;
-    text += row(
-        "final policy, " + std::to_string(stats.returns.size()) + " episodes",
-        stats);
+    text += row("deterministic (the result)", stats);
+    // Beside the result, not in place of it (see ActMode).
+    if (!report.sampled_options.returns.empty()) {
+      text += row("options sampled, mean action", report.sampled_options);
+    }
     if (std::isfinite(trainer.demo_return())) {
       std::snprintf(line, sizeof(line),
                     "  %-28s %10.1f   (final / demos: %.1f %%)\n",
@@ -237,10 +241,6 @@ class Training {
     std::snprintf(line, sizeof(line), "  %-28s %10.1f\n",
                   "best periodic evaluation", trainer.best_return());
     text += line;
-    // Beside the result, not in place of it (see ActMode).
-    if (!report.sampled_options.returns.empty()) {
-      text += row("options sampled, mean actions", report.sampled_options);
-    }
     text += "  checkpoint " + f.policy + " (best: " + f.best + ")\n";
     text += "  metrics    " + f.metrics + "\n";
     text += "  curve      " + f.curve + "\n";
