@@ -2,6 +2,8 @@
 
 #include <ros/time.h>
 
+#include <utility>
+
 namespace hairl {
 
 namespace {
@@ -42,21 +44,30 @@ void DemoRecording::add(const Observation& observation) {
     episode->second.push_back(observation.header.stamp.toNSec());
     return;
   }
+  const std::vector<uint64_t> stamps = std::move(episode->second);
+  started_.erase(episode);
+  if (unstamped_actions_ || stamps.empty()) {
+    finish(observation.step);
+    return;
+  }
   // The last step's action may still be on its way; every earlier one must
   // have arrived.
-  bool whole = true;
-  if (!unstamped_actions_) {
-    for (size_t i = 0; i + 1 < episode->second.size(); ++i) {
-      whole &= action_stamps_.count(episode->second[i]) > 0;
+  for (size_t i = 0; i + 1 < stamps.size(); ++i) {
+    if (action_stamps_.count(stamps[i]) == 0) {
+      ++skipped_;
+      return;
     }
   }
-  started_.erase(episode);
-  if (whole) {
-    ++finished_;
-    steps_ += observation.step;
+  if (action_stamps_.count(stamps.back()) > 0) {
+    finish(observation.step);
   } else {
-    ++skipped_;
+    awaiting_last_action_[stamps.back()] = observation.step;
   }
+}
+
+void DemoRecording::finish(uint64_t steps) {
+  ++finished_;
+  steps_ += steps;
 }
 
 void DemoRecording::add(const Action& action) {
@@ -64,8 +75,14 @@ void DemoRecording::add(const Action& action) {
   writer_.write(receive_time(), action);
   if (action.header.stamp.isZero()) {
     unstamped_actions_ = true;
-  } else {
-    action_stamps_.insert(action.header.stamp.toNSec());
+    return;
+  }
+  const uint64_t stamp = action.header.stamp.toNSec();
+  action_stamps_.insert(stamp);
+  const auto awaiting = awaiting_last_action_.find(stamp);
+  if (awaiting != awaiting_last_action_.end()) {
+    finish(awaiting->second);
+    awaiting_last_action_.erase(awaiting);
   }
 }
 

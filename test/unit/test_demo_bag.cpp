@@ -10,6 +10,7 @@
 
 #include "../command.h"
 #include "hairl/ros/demo_bag.h"
+#include "hairl/ros/demo_recording.h"
 #include "test_helpers.h"
 
 namespace hairl {
@@ -181,6 +182,58 @@ TEST_F(DemoBagTest, UnstampedActionsAreTheOnesHeldAtTheNextObservation) {
             -0.5);  // arrived between steps 1 and 2
   EXPECT_EQ(d.episodes[0].actions(2, 0), -0.5);
   EXPECT_FALSE(d.episodes[0].terminated);
+}
+
+// The last step's action travels on another connection than the terminal
+// observation and may come after it: the episode counts (and the recording
+// keeps writing) until it is in, so every counted episode reads back.
+TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsLastActionIsIn) {
+  const auto observation = [](uint64_t id, int t, bool end) {
+    Observation o;
+    o.header.stamp = ros::Time(1.0 + id + t * 0.01);
+    o.episode = id;
+    o.step = t;
+    o.reward = t == 0 ? 0.0 : 1.0;
+    o.observation.assign(kObs, t);
+    o.terminated = end;
+    return o;
+  };
+  const auto action = [](const Observation& o) {
+    Action a;
+    a.header.stamp = o.header.stamp;
+    a.action.assign(kAct, -static_cast<double>(o.step));
+    return a;
+  };
+  DemoRecording recording(path("late.bag"), info(), 1);
+  // Episode 0 lost a middle action: skipped.
+  for (int t = 0; t < 3; ++t) {
+    const Observation o = observation(0, t, false);
+    recording.add(o);
+    if (t != 1) recording.add(action(o));
+  }
+  recording.add(observation(0, 3, true));
+  EXPECT_EQ(recording.skipped(), 1);
+  // Episode 1's last action comes after its terminal observation.
+  Observation last;
+  for (int t = 0; t < 3; ++t) {
+    last = observation(1, t, false);
+    recording.add(last);
+    if (t < 2) recording.add(action(last));
+  }
+  recording.add(observation(1, 3, true));
+  EXPECT_EQ(recording.episodes(), 0);
+  EXPECT_FALSE(recording.done());
+  recording.add(action(last));
+  EXPECT_EQ(recording.episodes(), 1);
+  EXPECT_EQ(recording.steps(), 3u);
+  EXPECT_TRUE(recording.done());
+  recording.close();
+  DemoLoadReport report;
+  const Demonstrations demos = load_demo_bags({path("late.bag")}, "", &report);
+  ASSERT_EQ(demos.episodes.size(), 1u);
+  EXPECT_EQ(demos.episodes[0].length(), 3);
+  EXPECT_DOUBLE_EQ(demos.episodes[0].actions(2, 0), -2.0);
+  EXPECT_EQ(report.unanswered_dropped, 1);  // episode 0
 }
 
 TEST_F(DemoBagTest, BadBagsAreRefusedNamingFileAndProblem) {

@@ -49,10 +49,15 @@ class DemoRecording {
   int finished_ = 0;
   int skipped_ = 0;
   uint64_t steps_ = 0;
+  void finish(uint64_t steps);
   // Episodes seen from their first step, with their observations' stamps:
   // an episode counts only if the policy's action for each of them came in
   // (one sent before this recorder's subscription was connected is lost).
   std::map<uint64_t, std::vector<uint64_t>> started_;
+  // Ended episodes whose last step's action (on another connection than the
+  // observations) has not come in yet: its stamp -> the episode's steps. The
+  // reader keeps only episodes with every action, so they count when it does.
+  std::map<uint64_t, uint64_t> awaiting_last_action_;
   std::unordered_set<uint64_t> action_stamps_;
   bool unstamped_actions_ = false;  // a controller that cannot be checked so
 };
