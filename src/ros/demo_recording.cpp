@@ -46,6 +46,9 @@ void DemoRecording::add(const Observation& observation) {
   }
   const std::vector<uint64_t> stamps = std::move(episode->second);
   started_.erase(episode);
+  // An earlier episode's last action would have come in by now: lost.
+  skipped_ += static_cast<int>(awaiting_last_action_.size());
+  awaiting_last_action_.clear();
   if (unstamped_actions_ || stamps.empty()) {
     finish(observation.step);
     return;

@@ -213,14 +213,18 @@ TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsLastActionIsIn) {
   }
   recording.add(observation(0, 3, true));
   EXPECT_EQ(recording.skipped(), 1);
-  // Episode 1's last action comes after its terminal observation.
+  // Episodes 1 and 2 end before their last action: episode 1's never comes,
+  // which is clear once episode 2 has ended; episode 2's comes late.
   Observation last;
-  for (int t = 0; t < 3; ++t) {
-    last = observation(1, t, false);
-    recording.add(last);
-    if (t < 2) recording.add(action(last));
+  for (const uint64_t id : {1, 2}) {
+    for (int t = 0; t < 3; ++t) {
+      last = observation(id, t, false);
+      recording.add(last);
+      if (t < 2) recording.add(action(last));
+    }
+    recording.add(observation(id, 3, true));
   }
-  recording.add(observation(1, 3, true));
+  EXPECT_EQ(recording.skipped(), 2);
   EXPECT_EQ(recording.episodes(), 0);
   EXPECT_FALSE(recording.done());
   recording.add(action(last));
@@ -233,7 +237,7 @@ TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsLastActionIsIn) {
   ASSERT_EQ(demos.episodes.size(), 1u);
   EXPECT_EQ(demos.episodes[0].length(), 3);
   EXPECT_DOUBLE_EQ(demos.episodes[0].actions(2, 0), -2.0);
-  EXPECT_EQ(report.unanswered_dropped, 1);  // episode 0
+  EXPECT_EQ(report.unanswered_dropped, 2);  // episodes 0 and 1
 }
 
 TEST_F(DemoBagTest, BadBagsAreRefusedNamingFileAndProblem) {

@@ -34,7 +34,8 @@ class DemoRecording {
   void add(const rosgraph_msgs::Clock& clock);
 
   bool done() const { return wanted_ > 0 && finished_ >= wanted_; }
-  // Whole episodes recorded; `skipped()` ended with actions missing.
+  // Whole episodes recorded; `skipped()` ended with actions missing (a last
+  // action counts as missing once the next episode has ended).
   int episodes() const { return finished_; }
   int skipped() const { return skipped_; }
   int wanted() const { return wanted_; }
