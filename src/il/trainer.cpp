@@ -214,8 +214,11 @@ struct Trainer::State {
   torch::Tensor airl_log_pi(const torch::Tensor& log_prob_high,
                             const torch::Tensor& log_prob_low) const;
   torch::Tensor train_posterior(const Rollout& rollout, TrainerProgress& p);
+  // fit_std false: the low level's log-std gets no gradient (only the means
+  // are fitted).
   void behaviour_cloning(int epochs, torch::optim::Adam& optimizer,
-                         const std::string& e_step, TrainerProgress& p);
+                         const std::string& e_step, bool fit_std,
+                         TrainerProgress& p);
   void save_state() const;
   void load_state(torch::serialize::InputArchive& archive);
 };
@@ -369,7 +372,7 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
     for (int e = 0; e < config.bc_pretrain_epochs; ++e) {
       s.behaviour_cloning(1, adam,
                           e < kNearestMeanRounds ? "nearest_mean" : "viterbi",
-                          ignored);
+                          config.bc_pretrain_fits_std, ignored);
     }
   }
 
@@ -698,7 +701,7 @@ torch::Tensor Trainer::State::train_posterior(const Rollout& rollout,
 
 void Trainer::State::behaviour_cloning(int epochs,
                                        torch::optim::Adam& optimizer,
-                                       const std::string& e_step,
+                                       const std::string& e_step, bool fit_std,
                                        TrainerProgress& p) {
   const torch::Tensor normalized = policy->normalize(demo_observations);
   const torch::Tensor labels = demo_options(normalized, e_step, p);
@@ -714,10 +717,18 @@ void Trainer::State::behaviour_cloning(int epochs,
     for (int64_t first = 0; first < rows; first += config.bc_minibatch) {
       const torch::Tensor idx = order.narrow(
           0, first, std::min<int64_t>(config.bc_minibatch, rows - first));
+      const torch::Tensor obs = normalized.index_select(0, idx);
+      const torch::Tensor option = labels.index_select(0, idx);
+      const torch::Tensor action = demo_actions.index_select(0, idx);
       const PolicyEvaluation ev = hairl::evaluate(
-          *policy, normalized.index_select(0, idx), prev.index_select(0, idx),
-          labels.index_select(0, idx), demo_actions.index_select(0, idx));
-      const torch::Tensor loss = -(ev.log_prob_high + ev.log_prob_low).mean();
+          *policy, obs, prev.index_select(0, idx), option, action);
+      torch::Tensor log_prob_low = ev.log_prob_low;
+      if (!fit_std) {
+        GaussianParams gaussian = policy->action_distribution(obs, option);
+        gaussian.log_std = gaussian.log_std.detach();
+        log_prob_low = gaussian_log_prob(gaussian, action);
+      }
+      const torch::Tensor loss = -(ev.log_prob_high + log_prob_low).mean();
       optimizer.zero_grad();
       loss.backward();
       optimizer.step();
@@ -748,7 +759,8 @@ TrainerProgress Trainer::iterate() {
     // The first rounds label by the nearest option mean (see estep.h).
     s.behaviour_cloning(
         s.config.bc_epochs, *s.bc_optimizer,
-        s.iteration < kNearestMeanRounds ? "nearest_mean" : s.config.e_step, p);
+        s.iteration < kNearestMeanRounds ? "nearest_mean" : s.config.e_step,
+        true, p);
   } else {
     auto phase = Clock::now();
     const Rollout rollout = s.collector->collect(

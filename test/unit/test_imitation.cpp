@@ -365,6 +365,40 @@ TEST(Trainer, AnnealsTheLogStdBound) {
   EXPECT_THROW(config.validate(), std::invalid_argument);
 }
 
+// The warm start's behaviour cloning fits the low level's std to the demos'
+// residual, unless bc_pretrain_fits_std is false: then only the means move and
+// the std stays near where it starts.
+TEST(Trainer, WarmStartFitsTheStdOnlyWhenAsked) {
+  const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  const DemoMatrix& first = demos.episodes[0].observations;
+  const torch::Tensor observations =
+      torch::from_blob(const_cast<double*>(first.data()),
+                       {first.rows(), first.cols()}, torch::kDouble)
+          .to(torch::kFloat);
+  const auto mean_log_std = [&](int epochs, bool fits_std) {
+    TrainerConfig config = tiny_config("hairl");
+    config.policy.log_std_max = -1.0;
+    config.policy.log_std_init = -0.5;
+    config.bc_pretrain_epochs = epochs;
+    config.bc_pretrain_fits_std = fits_std;
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("warm_std"));
+    torch::NoGradGuard no_grad;
+    Policy policy = trainer.policy();
+    const torch::Tensor option = torch::zeros({first.rows()}, torch::kLong);
+    return policy->action_distribution(policy->normalize(observations), option)
+        .log_std.mean()
+        .item<double>();
+  };
+  const double start = mean_log_std(0, true);
+  const double fitted = mean_log_std(300, true);
+  const double kept = mean_log_std(300, false);
+  RecordProperty("log_std", std::to_string(start) + " " +
+                                std::to_string(fitted) + " " +
+                                std::to_string(kept));
+  EXPECT_LT(fitted, start - 0.5);
+  EXPECT_NEAR(kept, start, 0.2);
+}
+
 // discriminator_max_accuracy stops an update once the discriminator tells
 // that share of its samples apart: a bound near chance stops whole updates
 // (no epoch, so no loss); without it every update trains.

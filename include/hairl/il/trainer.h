@@ -79,6 +79,9 @@ struct TrainerConfig {
   double bc_lr = 1e-3;
   // Behaviour-cloning epochs before adversarial training (a warm start).
   int bc_pretrain_epochs = 0;
+  // false: the warm start fits the low level's means only, leaving its std
+  // where it starts (config/hairl.yaml says why).
+  bool bc_pretrain_fits_std = true;
   int eval_every = 5;
   int eval_episodes = 8;
   // Deterministic episodes of the final evaluation (result.yaml).
@@ -119,6 +122,7 @@ struct TrainerConfig {
     v("bc_minibatch", bc_minibatch);
     v("bc_lr", bc_lr);
     v("bc_pretrain_epochs", bc_pretrain_epochs);
+    v("bc_pretrain_fits_std", bc_pretrain_fits_std);
     v("eval_every", eval_every);
     v("eval_episodes", eval_episodes);
     v("final_episodes", final_episodes);
