@@ -76,6 +76,15 @@ posterior_lr: 1.0e-3
 bc_epochs: 10             # behaviour cloning: passes over the demos per iteration
 bc_minibatch: 256
 bc_lr: 1.0e-3
+# The warm start fits the low level's means only (false) or its std too
+# (true). Fitted, the std shrinks to the demos' small residual (Walker2d:
+# log-std ~ -2), AIRL's -log pi reward then drives it back to its bound in
+# ~30 iterations with PPO KL spikes of 0.2-1.2, the cloned gait falls apart,
+# and the policy's log pi of the expert's actions drops so far that the
+# discriminator is right without f: its accuracy gate closes and the policy
+# learns to stand still (Walker2d seed 1: 946 for 1,000 iterations). With
+# false, the same seed walks (3,292 at iteration 210; see the README).
+bc_pretrain_fits_std: false
 bc_pretrain_epochs: 20    # behaviour-cloning epochs before adversarial training (EM for options: 10 rounds labelling by the nearest option mean, as k-means, then Viterbi); 0: none, as the paper. Measured on Hopper seed 1: without, stuck standing (~1,040) for 220 iterations; with 20, 2,604 at iteration 20 and 2,872 at 220
 eval_every: 5             # iterations between evaluations (reference 5)
 eval_episodes: 8          # deterministic episodes per evaluation (reference 8)
