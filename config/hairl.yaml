@@ -39,6 +39,14 @@ airl_temperature: 1.0
 # training returns fell to ~1,700 by iteration 1,000; Walker2d seed 0 stood
 # still), so the option entropy it pays for helps training.
 airl_option_temperature: 1.0
+# Environments (of ppo.envs) whose rollouts take the argmax option, with
+# sampled actions; the high level learns from the others only. The paper's
+# evaluation takes the argmax option, and an SA high level whose switches
+# each have a probability below one half never switches under it: it locks
+# into one option, which the low level never trained to hold (Hopper seed 1:
+# sampled 3,314, argmax 2,243; README). These environments train the low
+# level on the option sequences the argmax makes. 0: none (the paper).
+argmax_option_envs: 0
 # Learn the reward of the absorbing state that follows a termination (Kostrikov
 # et al., Discriminator-Actor-Critic, 2019): the discriminator scores it like
 # any state (experts that never fall teach it that falling is the policy's
@@ -67,6 +75,13 @@ discriminator_epochs: 10  # reference 10
 # falls, then keeps its accuracy above 0.8, and the policy learns against
 # that reward.
 discriminator_max_accuracy: 0.8
+# Epochs every discriminator update runs before the gate above may stop it
+# (0: the gate can skip whole updates). The gate closes for good when the
+# policy's log pi alone tells the samples apart (its std shrinking, or its
+# actions drifting from the expert's): then f is frozen, and a policy that
+# found a poor optimum of the frozen reward (standing, on Walker2d seed 1)
+# stays there.
+discriminator_min_epochs: 0
 discriminator_minibatch: 256
 discriminator_lr: 1.0e-3  # Adam, reference 1e-3
 discriminator_weight_decay: 3.0e-5  # reference 3e-5
@@ -76,15 +91,15 @@ posterior_lr: 1.0e-3
 bc_epochs: 10             # behaviour cloning: passes over the demos per iteration
 bc_minibatch: 256
 bc_lr: 1.0e-3
-# The warm start fits the low level's means only (false) or its std too
-# (true). Fitted, the std shrinks to the demos' small residual (Walker2d:
-# log-std ~ -2), AIRL's -log pi reward then drives it back to its bound in
-# ~30 iterations with PPO KL spikes of 0.2-1.2, the cloned gait falls apart,
-# and the policy's log pi of the expert's actions drops so far that the
-# discriminator is right without f: its accuracy gate closes and the policy
-# learns to stand still (Walker2d seed 1: 946 for 1,000 iterations). With
-# false, the same seed walks (3,292 at iteration 210; see the README).
-bc_pretrain_fits_std: false
+# The warm start fits the low level's std too (true, plain behaviour
+# cloning) or its means only (false: the std stays where it starts). Fitted,
+# the std shrinks to the demos' small residual and AIRL's -log pi reward
+# drives it back to its bound within ~30 iterations, with PPO KL spikes of
+# 0.2-1.2 that break the cloned gait. false measured mixed (README): Walker2d
+# seed 1 walked instead of standing (3,292 against 979 at iteration 210), but
+# Hopper seed 0 fell into a trap of its own (training returns ~1,500 from
+# iteration 600, against the default's ~3,100).
+bc_pretrain_fits_std: true
 bc_pretrain_epochs: 20    # behaviour-cloning epochs before adversarial training (EM for options: 10 rounds labelling by the nearest option mean, as k-means, then Viterbi); 0: none, as the paper. Measured on Hopper seed 1: without, stuck standing (~1,040) for 220 iterations; with 20, 2,604 at iteration 20 and 2,872 at 220
 eval_every: 5             # iterations between evaluations (reference 5)
 eval_episodes: 8          # deterministic episodes per evaluation (reference 8)

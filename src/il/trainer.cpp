@@ -92,6 +92,10 @@ void TrainerConfig::validate() const {
           "'; expected 'logit', 'd' or 'softplus'");
   require(airl_temperature > 0, "airl_temperature must be positive");
   require(airl_option_temperature >= 0, "airl_option_temperature must be >= 0");
+  require(argmax_option_envs >= 0 && argmax_option_envs < ppo.envs,
+          "argmax_option_envs is " + std::to_string(argmax_option_envs) +
+              "; expected 0 to ppo.envs - 1 (" + std::to_string(ppo.envs - 1) +
+              "): the high level learns from the other environments");
   require(log_std_max_drop >= 0 &&
               policy.log_std_max - log_std_max_drop > policy.log_std_min,
           "log_std_max_drop must be >= 0 and keep the bound above "
@@ -103,6 +107,12 @@ void TrainerConfig::validate() const {
           "discriminator_every, _epochs and _minibatch must be positive");
   require(discriminator_max_accuracy > 0.5 && discriminator_max_accuracy <= 1,
           "discriminator_max_accuracy must be in (0.5, 1]");
+  require(discriminator_min_epochs >= 0 &&
+              discriminator_min_epochs <= discriminator_epochs,
+          "discriminator_min_epochs is " +
+              std::to_string(discriminator_min_epochs) + "; expected 0 to " +
+              "discriminator_epochs (" + std::to_string(discriminator_epochs) +
+              ")");
   require(discriminator_lr > 0 && posterior_lr > 0 && bc_lr > 0,
           "learning rates must be positive");
   require(discriminator_weight_decay >= 0 && gradient_penalty >= 0,
@@ -562,8 +572,9 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
   double loss_sum = 0;
   int batches = 0;
   for (int epoch = 0; epoch < config.discriminator_epochs; ++epoch) {
-    if (gated && (shares.first + shares.second) / 2 >=
-                     config.discriminator_max_accuracy) {
+    if (gated && epoch >= config.discriminator_min_epochs &&
+        (shares.first + shares.second) / 2 >=
+            config.discriminator_max_accuracy) {
       break;
     }
     loss_sum = 0;  // the last epoch's mean is reported
@@ -763,8 +774,9 @@ TrainerProgress Trainer::iterate() {
         true, p);
   } else {
     auto phase = Clock::now();
-    const Rollout rollout = s.collector->collect(
-        *s.policy, ppo.steps, ppo.normalize_observations, ppo.clip_actions);
+    const Rollout rollout =
+        s.collector->collect(*s.policy, ppo.steps, ppo.normalize_observations,
+                             ppo.clip_actions, s.config.argmax_option_envs);
     p.time_rollout = since(phase);
     s.env_steps += static_cast<uint64_t>(rollout.steps) * rollout.envs;
     if (!rollout.episode_returns.empty()) {

@@ -161,6 +161,8 @@ const char* act_mode_name(ActMode mode) {
       return "deterministic";
     case ActMode::kSampledOptions:
       return "sampled_options";
+    case ActMode::kArgmaxOptions:
+      return "argmax_options";
   }
   return "";
 }
@@ -176,7 +178,8 @@ PolicyAction act(PolicyImpl& policy, const torch::Tensor& normalized,
   out.option_probs = log_probs.exp();
   if (locked_option >= 0) {
     out.option = torch::full({normalized.size(0)}, locked_option, torch::kLong);
-  } else if (mode == ActMode::kDeterministic) {
+  } else if (mode == ActMode::kDeterministic ||
+             mode == ActMode::kArgmaxOptions) {
     out.option = log_probs.argmax(-1);
   } else {
     // Exactly softmax(logits), by inverse-CDF sampling (the reference's
@@ -191,8 +194,10 @@ PolicyAction act(PolicyImpl& policy, const torch::Tensor& normalized,
       log_probs.gather(-1, out.option.unsqueeze(-1)).squeeze(-1);
   const GaussianParams gaussian =
       policy.action_distribution(normalized, out.option);
+  const bool sample_action =
+      mode == ActMode::kSampled || mode == ActMode::kArgmaxOptions;
   out.action =
-      mode != ActMode::kSampled
+      !sample_action
           ? gaussian.mean
           : gaussian.mean + gaussian.log_std.exp() *
                                 torch::randn(gaussian.mean.sizes(), generator,

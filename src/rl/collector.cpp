@@ -51,6 +51,28 @@ torch::Tensor high_level_value(PolicyImpl& policy,
       torch::softmax(policy.option_logits(normalized, prev_option), -1);
   return (probs * policy.option_values(normalized)).sum(-1);
 }
+
+// The first `argmax_rows` rows act by ActMode::kArgmaxOptions, the rest by
+// kSampled.
+PolicyAction act_split(PolicyImpl& policy, const torch::Tensor& normalized,
+                       const torch::Tensor& prev_option, int argmax_rows) {
+  const int64_t rows = normalized.size(0);
+  const PolicyAction head =
+      act(policy, normalized.narrow(0, 0, argmax_rows),
+          prev_option.narrow(0, 0, argmax_rows), ActMode::kArgmaxOptions);
+  if (argmax_rows == rows) return head;
+  const PolicyAction tail =
+      act(policy, normalized.narrow(0, argmax_rows, rows - argmax_rows),
+          prev_option.narrow(0, argmax_rows, rows - argmax_rows),
+          ActMode::kSampled);
+  PolicyAction both;
+  both.option = torch::cat({head.option, tail.option});
+  both.action = torch::cat({head.action, tail.action});
+  both.log_prob_high = torch::cat({head.log_prob_high, tail.log_prob_high});
+  both.log_prob_low = torch::cat({head.log_prob_low, tail.log_prob_low});
+  both.option_probs = torch::cat({head.option_probs, tail.option_probs});
+  return both;
+}
 }  // namespace
 
 ControlLimits::ControlLimits(const mjModel& model) {
@@ -77,9 +99,17 @@ Collector::Collector(ModelPtr model, std::shared_ptr<const Task> task, int envs,
 }
 
 Rollout Collector::collect(PolicyImpl& policy, int steps,
-                           bool update_normalizer, bool clip_actions) {
+                           bool update_normalizer, bool clip_actions,
+                           int argmax_option_envs) {
   torch::NoGradGuard no_grad;
   const int envs = batch_.size();
+  if (argmax_option_envs < 0 || argmax_option_envs > envs) {
+    throw std::invalid_argument(
+        "argmax_option_envs is " + std::to_string(argmax_option_envs) +
+        "; expected 0 to the " + std::to_string(envs) + " environments");
+  }
+  const torch::Tensor options_sampled =
+      torch::arange(envs, torch::kLong) >= argmax_option_envs;
   const int n = policy.num_options();
   if (!prev_options_.defined() || prev_options_.size(0) != envs) {
     prev_options_ = torch::full({envs}, n, torch::kLong);
@@ -87,8 +117,8 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
   Rollout r;
   r.steps = steps;
   r.envs = envs;
-  std::vector<torch::Tensor> obs, prev, opt, actions, lph, lpl, vh, vl, rew,
-      term, trunc, tval;
+  std::vector<torch::Tensor> obs, prev, opt, sampled, actions, lph, lpl, vh, vl,
+      rew, term, trunc, tval;
   RowMatrix env_actions(envs, batch_.action_size());
 
   for (int t = 0; t < steps; ++t) {
@@ -96,7 +126,9 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
     if (update_normalizer) policy.update_normalizer(raw);
     const torch::Tensor normalized = policy.normalize(raw);
     const PolicyAction a =
-        act(policy, normalized, prev_options_, ActMode::kSampled);
+        argmax_option_envs == 0
+            ? act(policy, normalized, prev_options_, ActMode::kSampled)
+            : act_split(policy, normalized, prev_options_, argmax_option_envs);
     const torch::Tensor q = policy.option_values(normalized);
     torch::Tensor sent = a.action;
     if (clip_actions) sent = limits_.clip(sent);
@@ -109,6 +141,7 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
     obs.push_back(normalized);
     prev.push_back(prev_options_.clone());
     opt.push_back(a.option);
+    sampled.push_back(options_sampled);
     actions.push_back(a.action);
     lph.push_back(a.log_prob_high);
     lpl.push_back(a.log_prob_low);
@@ -156,6 +189,7 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
   r.observations = torch::cat(obs);
   r.prev_options = torch::cat(prev);
   r.options = torch::cat(opt);
+  r.options_sampled = torch::cat(sampled);
   r.actions = torch::cat(actions);
   r.log_prob_high = torch::cat(lph);
   r.log_prob_low = torch::cat(lpl);

@@ -102,6 +102,9 @@ PpoStats Ppo::update(const Rollout& rollout, const torch::Tensor& rewards,
       rollout.steps, rollout.envs, config_.gamma, config_.lambda);
   const double returns_std = low.returns.std().item<double>();
   const bool has_high_level = optimizers_->high != nullptr;
+  // Argmax options (Collector's argmax_option_envs) are not the high level's
+  // draws: its update leaves those rows out.
+  const bool every_option_sampled = rollout.options_sampled.all().item<bool>();
 
   PpoStats stats;
   int minibatches = 0;
@@ -128,12 +131,24 @@ PpoStats Ppo::update(const Rollout& rollout, const torch::Tensor& rewards,
           config_.entropy_low * ev.entropy_low.mean();
       torch::Tensor loss_high = torch::zeros({});
       if (has_high_level) {
-        loss_high =
-            clipped_surrogate(ev.log_prob_high,
-                              rollout.log_prob_high.index_select(0, idx),
-                              normalized(high.advantages.index_select(0, idx)),
-                              config_.clip) -
-            config_.entropy_high * ev.entropy_high.mean();
+        torch::Tensor rows = idx, log_prob_high = ev.log_prob_high,
+                      entropy_high = ev.entropy_high;
+        if (!every_option_sampled) {
+          const torch::Tensor keep =
+              rollout.options_sampled.index_select(0, idx).nonzero().squeeze(
+                  -1);
+          rows = idx.index_select(0, keep);
+          log_prob_high = log_prob_high.index_select(0, keep);
+          entropy_high = entropy_high.index_select(0, keep);
+        }
+        if (rows.numel() > 1) {  // normalized() needs two
+          loss_high =
+              clipped_surrogate(
+                  log_prob_high, rollout.log_prob_high.index_select(0, rows),
+                  normalized(high.advantages.index_select(0, rows)),
+                  config_.clip) -
+              config_.entropy_high * entropy_high.mean();
+        }
       }
       const torch::Tensor q =
           ev.option_values

@@ -287,6 +287,15 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
               std::string::npos);
   }
   c = TrainerConfig();
+  c.argmax_option_envs = c.ppo.envs;  // the high level would learn nothing
+  try {
+    c.validate();
+    FAIL() << "argmax_option_envs = ppo.envs was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("argmax_option_envs is 8"),
+              std::string::npos);
+  }
+  c = TrainerConfig();
   c.final_episodes = 0;
   EXPECT_THROW(c.validate(), std::invalid_argument);
   EXPECT_THROW(read_trainer_config(Config::from_string("itrations: 3")),
@@ -401,19 +410,23 @@ TEST(Trainer, WarmStartFitsTheStdOnlyWhenAsked) {
 
 // discriminator_max_accuracy stops an update once the discriminator tells
 // that share of its samples apart: a bound near chance stops whole updates
-// (no epoch, so no loss); without it every update trains.
+// (no epoch, so no loss), unless discriminator_min_epochs makes every update
+// run some; without the bound every update trains.
 TEST(Trainer, StopsTheDiscriminatorAtItsAccuracyBound) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
-  for (const double bound : {0.6, 1.0}) {
-    SCOPED_TRACE(bound);
+  for (const auto& [bound, min_epochs] :
+       {std::pair{0.6, 0}, std::pair{0.6, 1}, std::pair{1.0, 0}}) {
+    SCOPED_TRACE(std::to_string(bound) + " " + std::to_string(min_epochs));
     // GAIL's discriminator: AIRL's starts near chance under log pi's offset.
     TrainerConfig config = tiny_config("hgail");
     config.discriminator_every = 1;
     config.discriminator_epochs = 5;
     config.discriminator_max_accuracy = bound;
+    config.discriminator_min_epochs = min_epochs;
     config.iterations = 4;
-    Trainer trainer(config, demos, HAIRL_MODEL_DIR,
-                    fresh_dir("gate" + std::to_string(bound)));
+    Trainer trainer(
+        config, demos, HAIRL_MODEL_DIR,
+        fresh_dir("gate" + std::to_string(bound) + std::to_string(min_epochs)));
     std::atomic<bool> stop{false};
     int stopped = 0;
     run_training(trainer, stop, [&](const TrainerProgress& p) {
@@ -423,7 +436,7 @@ TEST(Trainer, StopsTheDiscriminatorAtItsAccuracyBound) {
         EXPECT_GE((p.expert_accuracy + p.policy_accuracy) / 2, bound);
       }
     });
-    if (bound < 1) {
+    if (bound < 1 && min_epochs == 0) {
       EXPECT_GE(stopped, 1);
     } else {
       EXPECT_EQ(stopped, 0);
@@ -431,6 +444,9 @@ TEST(Trainer, StopsTheDiscriminatorAtItsAccuracyBound) {
   }
   TrainerConfig config;
   config.discriminator_max_accuracy = 0.5;  // chance: would never train
+  EXPECT_THROW(config.validate(), std::invalid_argument);
+  config = TrainerConfig();
+  config.discriminator_min_epochs = config.discriminator_epochs + 1;
   EXPECT_THROW(config.validate(), std::invalid_argument);
 }
 

@@ -191,6 +191,22 @@ TEST(Policy, SampledOptionsModeDrawsTheOptionAndTakesItsMeanAction) {
                               policy->action_distribution(obs, a.option).mean));
 }
 
+TEST(Policy, ArgmaxOptionsModeTakesTheArgmaxOptionAndDrawsItsAction) {
+  torch::manual_seed(9);
+  auto policy = make_policy(kObs, kAct, small_config());
+  const torch::Tensor obs = torch::randn({16, kObs});
+  const torch::Tensor prev = torch::full({16}, kOptions, torch::kLong);
+  const PolicyAction a = act(*policy, obs, prev, ActMode::kArgmaxOptions);
+  EXPECT_TRUE(a.option.equal(a.option_probs.argmax(-1)));
+  torch::NoGradGuard no_grad;
+  const GaussianParams g = policy->action_distribution(obs, a.option);
+  // Drawn: off the mean, by about one std per dimension.
+  const torch::Tensor z = (a.action - g.mean) / g.log_std.exp();
+  EXPECT_GT(z.abs().min().item<double>(), 0.0);
+  EXPECT_NEAR(z.pow(2).mean().item<double>(), 1.0, 0.5);
+  EXPECT_STREQ(act_mode_name(ActMode::kArgmaxOptions), "argmax_options");
+}
+
 TEST(Policy, DropoutIsOffOutsideGradientSteps) {
   torch::manual_seed(7);
   auto policy = make_policy(kObs, kAct, small_config(1, 0.5));

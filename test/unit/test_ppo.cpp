@@ -79,6 +79,61 @@ TEST(Collector, RecordsTruncationValuesAndEpisodeStarts) {
   EXPECT_EQ(r.episode_lengths, (std::vector<int>{50, 50, 50}));
 }
 
+// argmax_option_envs: those environments take the argmax option (their rows
+// marked not sampled), and PPO's high level learns from the other rows only,
+// so a rollout of nothing but argmax options leaves it as it was.
+TEST(Collector, ArgmaxOptionEnvsTakeTheArgmaxAndTheHighLevelSkipsThem) {
+  auto f = test::point_reach();
+  torch::manual_seed(0);
+  PolicyConfig config;
+  config.options = 3;
+  config.embedding = 4;
+  config.actor_hidden = {8};
+  config.critic_hidden = {8};
+  Policy policy = make_policy(2, 1, config);
+  Collector collector(f.model, f.task, 4, 1);
+  const Rollout r = collector.collect(*policy, 30, true, true, 3);
+  for (int t = 0; t < 30; ++t) {
+    for (int b = 0; b < 4; ++b) {
+      EXPECT_EQ(r.options_sampled[t * 4 + b].item<bool>(), b >= 3);
+    }
+  }
+  {
+    torch::NoGradGuard no_grad;
+    const EvalMode eval_mode(*policy);
+    const torch::Tensor argmax =
+        policy->option_logits(r.observations, r.prev_options).argmax(-1);
+    const torch::Tensor rows = torch::arange(120).remainder(4) < 3;
+    EXPECT_TRUE(r.options.index({rows}).equal(argmax.index({rows})));
+    // The sampled environment does not always agree with the argmax.
+    EXPECT_FALSE(r.options.index({~rows}).equal(argmax.index({~rows})));
+  }
+  EXPECT_THROW(collector.collect(*policy, 5, true, true, 5),
+               std::invalid_argument);
+
+  const Rollout all_argmax = collector.collect(*policy, 30, true, true, 4);
+  std::vector<torch::Tensor> high_before, low_before;
+  for (const auto& t : policy->high_level_parameters())
+    high_before.push_back(t.detach().clone());
+  for (const auto& t : policy->low_level_parameters())
+    low_before.push_back(t.detach().clone());
+  PpoConfig ppo_config;
+  ppo_config.minibatch = 60;
+  ppo_config.epochs = 2;
+  Ppo ppo(policy, ppo_config);
+  ppo.update(all_argmax, all_argmax.env_rewards, 0.0);
+  const auto high = policy->high_level_parameters();
+  for (size_t i = 0; i < high.size(); ++i) {
+    EXPECT_TRUE(high[i].equal(high_before[i])) << "high-level tensor " << i;
+  }
+  bool low_moved = false;
+  const auto low = policy->low_level_parameters();
+  for (size_t i = 0; i < low.size(); ++i) {
+    low_moved |= !low[i].equal(low_before[i]);
+  }
+  EXPECT_TRUE(low_moved);
+}
+
 // Trains on the point task; returns the deterministic evaluation return.
 double train_point(const std::string& kind, uint64_t seed, int iterations,
                    double* before = nullptr) {

@@ -60,6 +60,10 @@ struct TrainerConfig {
   // from policy.log_std_max (0: fixed). AIRL's -log pi term holds the std
   // at its bound, so the bound is the exploration schedule.
   double log_std_max_drop = 0.0;
+  // Environments (of ppo.envs) whose rollouts take the argmax option, with
+  // sampled actions: the low level learns the deterministic policy's option
+  // sequences; the high level learns from the others only.
+  int argmax_option_envs = 0;
   // Learn the reward of the absorbing state after a termination (DAC);
   // false: ending an episode is worth nothing more (the reference).
   bool absorbing = false;
@@ -68,6 +72,9 @@ struct TrainerConfig {
   // An update stops before an epoch once the discriminator tells this share of
   // its samples apart (the mean of expert and policy accuracy); 1: never.
   double discriminator_max_accuracy = 1.0;
+  // Epochs every update runs whatever the accuracy (the gate above stops
+  // only the later ones).
+  int discriminator_min_epochs = 0;
   int discriminator_minibatch = 256;
   double discriminator_lr = 1e-3;
   double discriminator_weight_decay = 3e-5;
@@ -107,11 +114,13 @@ struct TrainerConfig {
     v("airl_reward", airl_reward);
     v("airl_temperature", airl_temperature);
     v("airl_option_temperature", airl_option_temperature);
+    v("argmax_option_envs", argmax_option_envs);
     v("absorbing", absorbing);
     v("log_std_max_drop", log_std_max_drop);
     v("discriminator_every", discriminator_every);
     v("discriminator_epochs", discriminator_epochs);
     v("discriminator_max_accuracy", discriminator_max_accuracy);
+    v("discriminator_min_epochs", discriminator_min_epochs);
     v("discriminator_minibatch", discriminator_minibatch);
     v("discriminator_lr", discriminator_lr);
     v("discriminator_weight_decay", discriminator_weight_decay);

@@ -166,9 +166,16 @@ struct PolicyAction {
 // evaluation). kSampledOptions: the option drawn, the mean action: an SA
 // policy whose switches each have a probability below one half never takes
 // them under the argmax and locks into one option; this follows the option
-// sequences it was trained on, without the action noise.
-enum class ActMode { kSampled, kDeterministic, kSampledOptions };
-// "sampled", "deterministic" or "sampled_options".
+// sequences it was trained on, without the action noise. kArgmaxOptions:
+// the argmax option, the action drawn: training rollouts in which the low
+// level meets the option sequences of the deterministic policy.
+enum class ActMode {
+  kSampled,
+  kDeterministic,
+  kSampledOptions,
+  kArgmaxOptions
+};
+// "sampled", "deterministic", "sampled_options" or "argmax_options".
 const char* act_mode_name(ActMode mode);
 
 // Samples exactly from softmax(logits) (inverse CDF) and the Gaussian, or as

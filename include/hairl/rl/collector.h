@@ -37,8 +37,10 @@ class Collector {
   // batch of observations before it is normalised. With `clip_actions` the
   // environments receive actions clipped to the actuators' control range
   // (the rollout keeps the sampled ones, whose log-probabilities PPO needs).
+  // The first `argmax_option_envs` environments take the argmax option with
+  // a sampled action (ActMode::kArgmaxOptions), the others sample both.
   Rollout collect(PolicyImpl& policy, int steps, bool update_normalizer,
-                  bool clip_actions);
+                  bool clip_actions, int argmax_option_envs = 0);
 
   // Everything a resumed run needs to go on bit for bit: each environment's
   // state, the previous options and the running episode returns. load()

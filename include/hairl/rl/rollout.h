@@ -14,7 +14,11 @@ struct Rollout {
   torch::Tensor observations;  // (T*B, D) normalised, float
   torch::Tensor prev_options;  // (T*B) long; N marks an episode's first step
   torch::Tensor options;       // (T*B) long
-  torch::Tensor actions;       // (T*B, A) as sampled (before clipping)
+  // (T*B) bool: the high level drew this option; false where it was the
+  // argmax (Collector's argmax_option_envs), which the high level does not
+  // learn from.
+  torch::Tensor options_sampled;
+  torch::Tensor actions;  // (T*B, A) as sampled (before clipping)
   torch::Tensor log_prob_high, log_prob_low;  // (T*B) at collection
   torch::Tensor value_high;   // (T*B) V(S, Z_prev) = sum pi_theta Q
   torch::Tensor value_low;    // (T*B) Q(S, Z)

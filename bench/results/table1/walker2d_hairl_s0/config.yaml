@@ -9,7 +9,6 @@ di_weight: 0.0001
 di_entropy: 0.0001
 airl_reward: "d"
 airl_temperature: 1
-airl_option_temperature: 1
 absorbing: false
 log_std_max_drop: 1
 discriminator_every: 3
@@ -25,7 +24,6 @@ bc_epochs: 10
 bc_minibatch: 256
 bc_lr: 0.001
 bc_pretrain_epochs: 20
-bc_pretrain_fits_std: false
 eval_every: 5
 eval_episodes: 8
 final_episodes: 20

@@ -1,0 +1,15 @@
+task: hopper
+algo: hairl
+seed: 0
+iterations: 2000
+env_steps: 8192000
+seconds: 7047.018991
+demo_steps: 1000
+demo_return: 3682.681805
+best_eval_return: 3283.912166
+final_episodes: 20
+final_mean: 3018.516946
+final_std: 646.4006132
+final_min: 1339.538476
+final_max: 3313.457481
+policy: /work/main/bench/results/table1/hopper_reference_hairl_s0/policy.pt

@@ -1,0 +1,15 @@
+task: walker2d
+algo: hairl
+seed: 0
+iterations: 2000
+env_steps: 8192000
+seconds: 4596.386603
+demo_steps: 5000
+demo_return: 5200.283595
+best_eval_return: 3986.437528
+final_episodes: 20
+final_mean: 3798.524214
+final_std: 77.51241889
+final_min: 3493.337903
+final_max: 3885.475598
+policy: /work/main/bench/results/table1/walker2d_hairl_s0/policy.pt
