@@ -71,6 +71,7 @@ add_library(hairl_learning
   src/nn/option_policy.cpp
   src/nn/policy.cpp
   src/nn/posterior.cpp
+  src/nn/threads.cpp
   src/rl/collector.cpp
   src/rl/evaluation.cpp
   src/rl/expert_training.cpp
@@ -80,7 +81,7 @@ add_library(hairl_learning
   src/rl/reward_scaler.cpp
   src/rl/segments.cpp)
 target_link_libraries(hairl_learning PUBLIC hairl_core ${TORCH_LIBRARIES}
-  PRIVATE ZLIB::ZLIB)
+  PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
 # <torch/torch.h> costs ~18 s per file: compile it once.
 target_precompile_headers(hairl_learning PRIVATE <torch/torch.h>)
 

@@ -15,6 +15,7 @@
 #include "hairl/io/checkpoint.h"
 #include "hairl/io/learning_curve.h"
 #include "hairl/io/metrics.h"
+#include "hairl/nn/threads.h"
 #include "hairl/rl/collector.h"
 #include "hairl/rl/reward_scaler.h"
 #include "hairl/rl/segments.h"
@@ -237,7 +238,7 @@ struct Trainer::State {
 void Trainer::State::build() {
   algo = algorithm(config.algo);
   config.policy.kind = algo.hierarchical ? "option" : "flat";
-  torch::set_num_threads(config.threads);
+  set_compute_threads(config.threads);
   torch::manual_seed(config.seed);
   task = make_task(config.task);
   model = load_model(model_dir + "/" + task->model_file());

@@ -14,6 +14,7 @@
 
 #include <memory>
 
+#include "hairl/nn/threads.h"
 #include "hairl/rl/policy_runner.h"
 
 namespace {
@@ -210,7 +211,7 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("~threads is " + std::to_string(threads) +
                                   "; expected at least 1");
     }
-    hairl::set_inference_threads(threads);
+    hairl::set_compute_threads(threads);
     node = std::make_unique<PolicyNode>(nh, pnh);
   } catch (const std::exception& e) {
     ROS_FATAL("policy_node cannot start: %s", e.what());

@@ -9,6 +9,7 @@
 
 #include "hairl/io/checkpoint.h"
 #include "hairl/io/metrics.h"
+#include "hairl/nn/threads.h"
 #include "hairl/rl/collector.h"
 #include "hairl/rl/reward_scaler.h"
 
@@ -49,7 +50,7 @@ ExpertResult train_expert(
     const ExpertConfig& config, const std::string& model_dir,
     const std::string& output_dir,
     const std::function<void(const ExpertProgress&)>& progress) {
-  torch::set_num_threads(config.threads);
+  set_compute_threads(config.threads);
   torch::manual_seed(config.seed);
   std::filesystem::create_directories(output_dir);
 

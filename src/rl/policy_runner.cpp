@@ -9,8 +9,6 @@
 
 namespace hairl {
 
-void set_inference_threads(int threads) { torch::set_num_threads(threads); }
-
 struct PolicyRunner::Impl {
   PolicyCheckpoint checkpoint;
   std::string path;

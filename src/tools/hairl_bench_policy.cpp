@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "hairl/io/checkpoint.h"
+#include "hairl/nn/threads.h"
 #include "hairl/rl/policy_runner.h"
 
 namespace {
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
   int calls = 20000;
   if (argc == 3 && std::string(argv[1]) == "--calls")
     calls = std::atoi(argv[2]);
-  hairl::set_inference_threads(1);
+  hairl::set_compute_threads(1);
   const std::string dir = std::filesystem::temp_directory_path() /
                           ("hairl_bench_policy_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -1,10 +1,12 @@
 // The policy networks: attention gradients, batch independence, exact
 // option sampling, deterministic mode, dropout, normalisation.
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
 #include "hairl/nn/option_policy.h"
 #include "hairl/nn/policy.h"
+#include "hairl/nn/threads.h"
 
 namespace hairl {
 namespace {
@@ -268,4 +270,18 @@ TEST(Policy, NormalizerTracksRunningMeanAndVariance) {
 }
 
 }  // namespace
+// Both pools follow: LibTorch's, and OpenBLAS's (when it is the BLAS),
+// which torch::set_num_threads leaves alone.
+TEST(Threads, SetComputeThreadsPinsLibTorchAndOpenBlas) {
+  using GetThreads = int (*)();
+  const auto blas_threads = reinterpret_cast<GetThreads>(
+      dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  for (const int threads : {2, 1}) {
+    set_compute_threads(threads);
+    EXPECT_EQ(torch::get_num_threads(), threads);
+    if (blas_threads) EXPECT_EQ(blas_threads(), threads);
+  }
+  if (!blas_threads) GTEST_SKIP() << "the BLAS here is not OpenBLAS";
+}
+
 }  // namespace hairl

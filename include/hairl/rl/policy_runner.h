@@ -15,10 +15,6 @@ struct Decision {
   Eigen::VectorXd option_probs;  // pi_theta(. | S, Z_prev), N values
 };
 
-// LibTorch's intra-op threads for this process (batch-1 inference gains
-// nothing from more than one; the toolchain notes say why to pin them).
-void set_inference_threads(int threads);
-
 class PolicyRunner {
  public:
   // Throws CheckpointError (a std::runtime_error) naming what is wrong.
