@@ -279,7 +279,9 @@ TEST(Threads, SetComputeThreadsPinsLibTorchAndOpenBlas) {
   for (const int threads : {2, 1}) {
     set_compute_threads(threads);
     EXPECT_EQ(torch::get_num_threads(), threads);
-    if (blas_threads) EXPECT_EQ(blas_threads(), threads);
+    if (blas_threads) {
+      EXPECT_EQ(blas_threads(), threads);
+    }
   }
   if (!blas_threads) GTEST_SKIP() << "the BLAS here is not OpenBLAS";
 }
