@@ -52,15 +52,20 @@ TEST(RewardScaler, DividesByTheDiscountedReturnsSpread) {
   EXPECT_NEAR(scaled[1].item<double>(), -1.0, 1e-4);
 }
 
-TEST(Collector, RecordsTruncationValuesAndEpisodeStarts) {
-  auto f = test::point_reach();
-  torch::manual_seed(0);
+// A small SA policy for the point task (2 observations, 1 action).
+Policy small_point_policy(int options) {
   PolicyConfig config;
-  config.options = 2;
+  config.options = options;
   config.embedding = 4;
   config.actor_hidden = {8};
   config.critic_hidden = {8};
-  Policy policy = make_policy(2, 1, config);
+  return make_policy(2, 1, config);
+}
+
+TEST(Collector, RecordsTruncationValuesAndEpisodeStarts) {
+  auto f = test::point_reach();
+  torch::manual_seed(0);
+  Policy policy = small_point_policy(2);
   Collector collector(f.model, f.task, 3, 1);
   const Rollout r = collector.collect(*policy, 60, true, true);
   ASSERT_EQ(r.observations.size(0), 180);
@@ -85,12 +90,7 @@ TEST(Collector, RecordsTruncationValuesAndEpisodeStarts) {
 TEST(Collector, ArgmaxOptionEnvsTakeTheArgmaxAndTheHighLevelSkipsThem) {
   auto f = test::point_reach();
   torch::manual_seed(0);
-  PolicyConfig config;
-  config.options = 3;
-  config.embedding = 4;
-  config.actor_hidden = {8};
-  config.critic_hidden = {8};
-  Policy policy = make_policy(2, 1, config);
+  Policy policy = small_point_policy(3);
   Collector collector(f.model, f.task, 4, 1);
   const Rollout r = collector.collect(*policy, 30, true, true, 3);
   for (int t = 0; t < 30; ++t) {
