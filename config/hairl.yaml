@@ -75,6 +75,14 @@ discriminator_epochs: 10  # reference 10
 # falls, then keeps its accuracy above 0.8, and the policy learns against
 # that reward.
 discriminator_max_accuracy: 0.8
+# What that gate measures: d, D's accuracy (mean of expert and policy);
+# d_and_f, the lower of D's and of f's own accuracy at its best threshold.
+# AIRL's D = exp f / (exp f + pi) tells the samples apart by log pi alone once
+# the policy's std is small or its actions drift, so the d gate closes with f
+# learning nothing; d_and_f keeps f learning until f itself separates them.
+# (f alone would not do as a gate: on Hopper f separated 92 % at iteration 37
+# while D, offset by log pi, called 83 % of the policy's samples expert.)
+discriminator_gate: d
 # Epochs every discriminator update runs before the gate above may stop it
 # (0: the gate can skip whole updates). The gate closes for good when the
 # policy's log pi alone tells the samples apart (its std shrinking, or its

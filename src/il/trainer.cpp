@@ -52,15 +52,16 @@ double since(Clock::time_point start) {
 }
 
 const std::vector<std::string> kColumns = {
-    "iteration",        "env_steps",          "seconds",
-    "steps_per_second", "train_return",       "eval_return",
-    "eval_std",         "demo_return",        "expert_accuracy",
-    "policy_accuracy",  "discriminator_loss", "posterior_loss",
-    "bc_loss",          "imitation_reward",   "absorbing_reward",
-    "loss_high",        "loss_low",           "loss_value",
-    "entropy_high",     "entropy_low",        "approx_kl",
-    "time_rollout",     "time_e_step",        "time_discriminator",
-    "time_posterior",   "time_ppo",           "time_evaluation"};
+    "iteration",          "env_steps",      "seconds",
+    "steps_per_second",   "train_return",   "eval_return",
+    "eval_std",           "demo_return",    "expert_accuracy",
+    "policy_accuracy",    "f_accuracy",     "discriminator_loss",
+    "posterior_loss",     "bc_loss",        "imitation_reward",
+    "absorbing_reward",   "loss_high",      "loss_low",
+    "loss_value",         "entropy_high",   "entropy_low",
+    "approx_kl",          "time_rollout",   "time_e_step",
+    "time_discriminator", "time_posterior", "time_ppo",
+    "time_evaluation"};
 }  // namespace
 
 Algorithm algorithm(const std::string& name) {
@@ -108,6 +109,9 @@ void TrainerConfig::validate() const {
           "discriminator_every, _epochs and _minibatch must be positive");
   require(discriminator_max_accuracy > 0.5 && discriminator_max_accuracy <= 1,
           "discriminator_max_accuracy must be in (0.5, 1]");
+  require(discriminator_gate == "d" || discriminator_gate == "d_and_f",
+          "discriminator_gate is '" + discriminator_gate +
+              "'; expected 'd' or 'd_and_f'");
   require(discriminator_min_epochs >= 0 &&
               discriminator_min_epochs <= discriminator_epochs,
           "discriminator_min_epochs is " +
@@ -547,26 +551,35 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
       static_cast<double>(demo_terminations) / demo_rows;
   // The discriminator sees the executed actions.
   const torch::Tensor policy_actions = limits->clip(rollout.actions);
-  // The share of this update's samples, expert and policy, told apart.
+  // The shares of this update's samples, expert and policy, that D tells
+  // apart, and f's own best-threshold accuracy (what f adds to log pi).
+  struct Accuracy {
+    double expert = NAN, policy = NAN, f = NAN;
+  };
   const auto accuracy = [&] {
     torch::NoGradGuard no_grad;
-    torch::Tensor expert_logit = discriminator->forward(
+    const torch::Tensor expert_f = discriminator->forward(
         demo_normalized, demo_prev, labels, demo_actions);
-    torch::Tensor policy_logit =
+    const torch::Tensor policy_f =
         discriminator->forward(rollout.observations, rollout.prev_options,
                                rollout.options, policy_actions);
+    torch::Tensor expert_logit = expert_f, policy_logit = policy_f;
     if (airl) {
-      expert_logit = expert_logit - demo_log_pi;
-      policy_logit = policy_logit - policy_log_pi;
+      expert_logit = expert_f - demo_log_pi;
+      policy_logit = policy_f - policy_log_pi;
     }
-    return std::make_pair(
-        (expert_logit > 0).to(torch::kDouble).mean().item<double>(),
-        (policy_logit < 0).to(torch::kDouble).mean().item<double>());
+    return Accuracy{(expert_logit > 0).to(torch::kDouble).mean().item<double>(),
+                    (policy_logit < 0).to(torch::kDouble).mean().item<double>(),
+                    best_threshold_accuracy(expert_f, policy_f)};
+  };
+  const auto gate_value = [&](const Accuracy& a) {
+    const double d = (a.expert + a.policy) / 2;
+    return config.discriminator_gate == "d_and_f" ? std::min(d, a.f) : d;
   };
   // Gated, the accuracy is measured before each epoch; the last measure is
   // the update's result.
   const bool gated = config.discriminator_max_accuracy < 1;
-  std::pair<double, double> shares;
+  Accuracy shares;
   if (gated) shares = accuracy();
   const int64_t batch = config.discriminator_minibatch;
   discriminator->train();
@@ -574,8 +587,7 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
   int batches = 0;
   for (int epoch = 0; epoch < config.discriminator_epochs; ++epoch) {
     if (gated && epoch >= config.discriminator_min_epochs &&
-        (shares.first + shares.second) / 2 >=
-            config.discriminator_max_accuracy) {
+        gate_value(shares) >= config.discriminator_max_accuracy) {
       break;
     }
     loss_sum = 0;  // the last epoch's mean is reported
@@ -646,7 +658,9 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
   discriminator->eval();
   if (!gated) shares = accuracy();
   p.discriminator_loss = batches > 0 ? loss_sum / batches : NAN;
-  std::tie(p.expert_accuracy, p.policy_accuracy) = shares;
+  p.expert_accuracy = shares.expert;
+  p.policy_accuracy = shares.policy;
+  p.f_accuracy = shares.f;
 }
 
 torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
@@ -835,15 +849,16 @@ TrainerProgress Trainer::iterate() {
   s.seconds += since(start);
   p.seconds = s.seconds;
   p.steps_per_second = s.env_steps / std::max(1e-9, s.seconds);
-  s.log->row({double(p.iteration), double(p.env_steps),  p.seconds,
-              p.steps_per_second,  p.train_return,       p.eval_return,
-              p.eval_std,          p.demo_return,        p.expert_accuracy,
-              p.policy_accuracy,   p.discriminator_loss, p.posterior_loss,
-              p.bc_loss,           p.imitation_reward,   p.absorbing_reward,
-              p.ppo.loss_high,     p.ppo.loss_low,       p.ppo.loss_value,
-              p.ppo.entropy_high,  p.ppo.entropy_low,    p.ppo.approx_kl,
-              p.time_rollout,      p.time_e_step,        p.time_discriminator,
-              p.time_posterior,    p.time_ppo,           p.time_evaluation});
+  s.log->row({double(p.iteration),  double(p.env_steps), p.seconds,
+              p.steps_per_second,   p.train_return,      p.eval_return,
+              p.eval_std,           p.demo_return,       p.expert_accuracy,
+              p.policy_accuracy,    p.f_accuracy,        p.discriminator_loss,
+              p.posterior_loss,     p.bc_loss,           p.imitation_reward,
+              p.absorbing_reward,   p.ppo.loss_high,     p.ppo.loss_low,
+              p.ppo.loss_value,     p.ppo.entropy_high,  p.ppo.entropy_low,
+              p.ppo.approx_kl,      p.time_rollout,      p.time_e_step,
+              p.time_discriminator, p.time_posterior,    p.time_ppo,
+              p.time_evaluation});
   if (s.iteration % s.config.checkpoint_every == 0 || done()) checkpoint();
   return p;
 }

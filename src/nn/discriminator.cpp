@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace hairl {
@@ -52,6 +53,33 @@ torch::Tensor log_d(const torch::Tensor& logit) {
 
 torch::Tensor log_one_minus_d(const torch::Tensor& logit) {
   return torch::log_sigmoid(-logit);
+}
+
+double best_threshold_accuracy(const torch::Tensor& expert_scores,
+                               const torch::Tensor& policy_scores) {
+  const int64_t experts = expert_scores.numel();
+  const int64_t policies = policy_scores.numel();
+  if (experts == 0 || policies == 0) return 0.5;
+  // Descending by score: the first k rows are called expert.
+  const torch::Tensor scores =
+      torch::cat({expert_scores.flatten(), policy_scores.flatten()})
+          .to(torch::kDouble);
+  const torch::Tensor is_expert =
+      torch::cat({torch::ones({experts}, torch::kDouble),
+                  torch::zeros({policies}, torch::kDouble)});
+  const torch::Tensor order = std::get<1>(scores.sort(0, /*descending=*/true));
+  const torch::Tensor sorted = scores.index_select(0, order);
+  const torch::Tensor expert_hits = is_expert.index_select(0, order).cumsum(0);
+  const torch::Tensor policy_misses =
+      torch::arange(1, experts + policies + 1, torch::kDouble) - expert_hits;
+  torch::Tensor balanced =
+      (expert_hits / experts + 1 - policy_misses / policies) / 2;
+  // A threshold falls only between distinct scores.
+  const torch::Tensor cut =
+      torch::cat({sorted.slice(0, 0, -1) > sorted.slice(0, 1),
+                  torch::ones({1}, torch::kBool)});
+  balanced = balanced.masked_fill(cut.logical_not(), 0.5);
+  return std::max(0.5, balanced.max().item<double>());
 }
 
 }  // namespace hairl

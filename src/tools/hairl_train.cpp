@@ -40,7 +40,8 @@ void print(const hairl::TrainerProgress& p) {
   if (p.evaluated)
     std::printf("  eval %7.1f +- %6.1f", p.eval_return, p.eval_std);
   if (std::isfinite(p.expert_accuracy)) {
-    std::printf("  D acc %.2f/%.2f", p.expert_accuracy, p.policy_accuracy);
+    std::printf("  D acc %.2f/%.2f f %.2f", p.expert_accuracy,
+                p.policy_accuracy, p.f_accuracy);
   }
   if (std::isfinite(p.bc_loss)) std::printf("  bc loss %.3f", p.bc_loss);
   std::printf("  [roll %.2f e %.2f D %.2f post %.2f ppo %.2f eval %.2f s]\n",

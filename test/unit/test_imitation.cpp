@@ -117,6 +117,34 @@ TEST(Discriminator, HasOneOutputPerOptionPair) {
       torch::IntArrayRef({2}));
 }
 
+// The best-threshold accuracy against a sweep over every threshold, with
+// ties (scores from a few values), and its special cases.
+TEST(Discriminator, BestThresholdAccuracyMatchesASweepOverThresholds) {
+  torch::manual_seed(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    const torch::Tensor expert =
+        torch::randint(0, 8, {30}, torch::kDouble) + trial % 3;
+    const torch::Tensor policy = torch::randint(0, 8, {50}, torch::kDouble);
+    double best = 0.5;  // a threshold below every score
+    for (const torch::Tensor& t : {expert, policy}) {
+      for (int64_t i = 0; i < t.numel(); ++i) {
+        const double cut = t[i].item<double>();
+        best = std::max(
+            best, ((expert > cut).to(torch::kDouble).mean().item<double>() +
+                   (policy <= cut).to(torch::kDouble).mean().item<double>()) /
+                      2);
+      }
+    }
+    EXPECT_NEAR(best_threshold_accuracy(expert, policy), best, 1e-12);
+  }
+  const torch::Tensor low = torch::tensor({1.0, 2.0});
+  const torch::Tensor high = torch::tensor({3.0, 4.0});
+  EXPECT_DOUBLE_EQ(best_threshold_accuracy(high, low), 1.0);
+  EXPECT_DOUBLE_EQ(best_threshold_accuracy(high + 100, low + 100), 1.0);
+  EXPECT_DOUBLE_EQ(best_threshold_accuracy(low, high), 0.5);  // one direction
+  EXPECT_DOUBLE_EQ(best_threshold_accuracy(low, low), 0.5);   // ties: no cut
+}
+
 // Sequences whose hidden option switches rarely and shows, noisily, in the
 // observation: a posterior that learns them must recover the options.
 struct Synthetic {
@@ -296,6 +324,15 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
               std::string::npos);
   }
   c = TrainerConfig();
+  c.discriminator_gate = "g";
+  try {
+    c.validate();
+    FAIL() << "an unknown discriminator_gate was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("discriminator_gate is 'g'"),
+              std::string::npos);
+  }
+  c = TrainerConfig();
   c.final_episodes = 0;
   EXPECT_THROW(c.validate(), std::invalid_argument);
   EXPECT_THROW(read_trainer_config(Config::from_string("itrations: 3")),
@@ -414,26 +451,38 @@ TEST(Trainer, WarmStartFitsTheStdOnlyWhenAsked) {
 // run some; without the bound every update trains.
 TEST(Trainer, StopsTheDiscriminatorAtItsAccuracyBound) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
-  for (const auto& [bound, min_epochs] :
-       {std::pair{0.6, 0}, std::pair{0.6, 1}, std::pair{1.0, 0}}) {
-    SCOPED_TRACE(std::to_string(bound) + " " + std::to_string(min_epochs));
-    // GAIL's discriminator: AIRL's starts near chance under log pi's offset.
-    TrainerConfig config = tiny_config("hgail");
+  struct Case {
+    std::string algo, gate;
+    double bound;
+    int min_epochs;
+  };
+  // GAIL's discriminator: AIRL's D starts near chance under log pi's offset.
+  for (const Case& c :
+       {Case{"hgail", "d", 0.6, 0}, Case{"hgail", "d", 0.6, 1},
+        Case{"hgail", "d", 1.0, 0}, Case{"hgail", "d_and_f", 0.6, 0}}) {
+    const std::string name = c.algo + c.gate + std::to_string(c.bound) +
+                             std::to_string(c.min_epochs);
+    SCOPED_TRACE(name);
+    const double bound = c.bound;
+    const int min_epochs = c.min_epochs;
+    TrainerConfig config = tiny_config(c.algo);
     config.discriminator_every = 1;
     config.discriminator_epochs = 5;
     config.discriminator_max_accuracy = bound;
+    config.discriminator_gate = c.gate;
     config.discriminator_min_epochs = min_epochs;
     config.iterations = 4;
-    Trainer trainer(
-        config, demos, HAIRL_MODEL_DIR,
-        fresh_dir("gate" + std::to_string(bound) + std::to_string(min_epochs)));
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("gate" + name));
     std::atomic<bool> stop{false};
     int stopped = 0;
     run_training(trainer, stop, [&](const TrainerProgress& p) {
       ASSERT_TRUE(std::isfinite(p.expert_accuracy));
+      ASSERT_TRUE(std::isfinite(p.f_accuracy));
       if (std::isnan(p.discriminator_loss)) {
         ++stopped;
-        EXPECT_GE((p.expert_accuracy + p.policy_accuracy) / 2, bound);
+        const double d = (p.expert_accuracy + p.policy_accuracy) / 2;
+        EXPECT_GE(d, bound);
+        if (c.gate == "d_and_f") EXPECT_GE(p.f_accuracy, bound);
       }
     });
     if (bound < 1 && min_epochs == 0) {
@@ -448,6 +497,39 @@ TEST(Trainer, StopsTheDiscriminatorAtItsAccuracyBound) {
   config = TrainerConfig();
   config.discriminator_min_epochs = config.discriminator_epochs + 1;
   EXPECT_THROW(config.validate(), std::invalid_argument);
+}
+
+// A policy with a tiny std gives its own actions a high log pi and the
+// expert's a low one, so AIRL's D tells them apart whatever f is: the d gate
+// then stops the first update, while d_and_f trains f until f alone
+// separates the samples too.
+TEST(Trainer, TheDAndFGateTrainsFWhileLogPiAloneSeparates) {
+  const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  for (const std::string gate : {"d", "d_and_f"}) {
+    SCOPED_TRACE(gate);
+    TrainerConfig config = tiny_config("hairl");
+    config.policy.log_std_init = config.policy.log_std_max = -6;
+    config.discriminator_every = 1;
+    config.discriminator_epochs = 3;
+    config.discriminator_max_accuracy = 0.95;
+    config.discriminator_gate = gate;
+    config.iterations = 3;
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("dandf" + gate));
+    std::atomic<bool> stop{false};
+    std::vector<TrainerProgress> log;
+    run_training(trainer, stop,
+                 [&](const TrainerProgress& p) { log.push_back(p); });
+    ASSERT_EQ(log.size(), 3u);
+    for (const TrainerProgress& p : log) {
+      ASSERT_GE((p.expert_accuracy + p.policy_accuracy) / 2, 0.95);
+      if (gate == "d") {
+        EXPECT_TRUE(std::isnan(p.discriminator_loss));
+      } else {
+        EXPECT_TRUE(std::isfinite(p.discriminator_loss));
+        EXPECT_LT(p.f_accuracy, 0.95);
+      }
+    }
+  }
 }
 
 TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {

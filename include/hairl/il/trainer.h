@@ -72,6 +72,10 @@ struct TrainerConfig {
   // An update stops before an epoch once the discriminator tells this share of
   // its samples apart (the mean of expert and policy accuracy); 1: never.
   double discriminator_max_accuracy = 1.0;
+  // What the gate above measures: "d", D's accuracy; "d_and_f", the lower of
+  // D's and f's own best-threshold accuracy. AIRL's D = exp f / (exp f + pi)
+  // can tell the samples apart by log pi alone, with f learning nothing.
+  std::string discriminator_gate = "d";
   // Epochs every update runs whatever the accuracy (the gate above stops
   // only the later ones).
   int discriminator_min_epochs = 0;
@@ -120,6 +124,7 @@ struct TrainerConfig {
     v("discriminator_every", discriminator_every);
     v("discriminator_epochs", discriminator_epochs);
     v("discriminator_max_accuracy", discriminator_max_accuracy);
+    v("discriminator_gate", discriminator_gate);
     v("discriminator_min_epochs", discriminator_min_epochs);
     v("discriminator_minibatch", discriminator_minibatch);
     v("discriminator_lr", discriminator_lr);
@@ -158,6 +163,8 @@ struct TrainerProgress {
   // last epoch's loss (NaN in iterations it did not train, and the loss when
   // discriminator_max_accuracy stopped it before its first epoch).
   double expert_accuracy = NAN, policy_accuracy = NAN;
+  // f alone at its best threshold (see best_threshold_accuracy).
+  double f_accuracy = NAN;
   double discriminator_loss = NAN, posterior_loss = NAN, bc_loss = NAN;
   double imitation_reward = NAN;  // mean learned reward of the rollout
   double absorbing_reward = NAN;  // per step after a termination (absorbing)

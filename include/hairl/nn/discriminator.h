@@ -65,4 +65,10 @@ TORCH_MODULE(Discriminator);
 torch::Tensor log_d(const torch::Tensor& logit);
 torch::Tensor log_one_minus_d(const torch::Tensor& logit);
 
+// The best balanced accuracy (mean of the expert and policy shares) of
+// "expert if score > t" over every threshold t: how well a score alone tells
+// the samples apart, whatever its offset. 0.5 at worst (t beyond every score).
+double best_threshold_accuracy(const torch::Tensor& expert_scores,
+                               const torch::Tensor& policy_scores);
+
 }  // namespace hairl
