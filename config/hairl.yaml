@@ -80,6 +80,9 @@ discriminator_max_accuracy: 0.8
 # AIRL's D = exp f / (exp f + pi) tells the samples apart by log pi alone once
 # the policy's std is small or its actions drift, so the d gate closes with f
 # learning nothing; d_and_f keeps f learning until f itself separates them.
+# Measured (README): with d_and_f the discriminator trained every update and
+# won instead (accuracy 0.98 / 0.99, mean d 0.02): Hopper seed 1 ended at
+# 2,626 (d: 1,979) with lower training returns, Walker2d seed 1 still stood.
 # (f alone would not do as a gate: on Hopper f separated 92 % at iteration 37
 # while D, offset by log pi, called 83 % of the policy's samples expert.)
 discriminator_gate: d
