@@ -112,6 +112,12 @@ bc_lr: 1.0e-3
 # iteration 600, against the default's ~3,100).
 bc_pretrain_fits_std: true
 bc_pretrain_epochs: 20    # behaviour-cloning epochs before adversarial training (EM for options: 10 rounds labelling by the nearest option mean, as k-means, then Viterbi); 0: none, as the paper. Measured on Hopper seed 1: without, stuck standing (~1,040) for 220 iterations; with 20, 2,604 at iteration 20 and 2,872 at 220
+# Behaviour-cloning epochs over the demos after every PPO update of an
+# adversarial algo (the low level's means and the high level, on the
+# E-step's labels, with bc_lr; the std is left to AIRL's -log pi reward).
+# A regulariser that keeps the policy near the demos while the reward is
+# learned; 0: none (the paper).
+bc_interleave_epochs: 0
 eval_every: 5             # iterations between evaluations (reference 5)
 eval_episodes: 8          # deterministic episodes per evaluation (reference 8)
 final_episodes: 20        # deterministic episodes of the final evaluation (result.yaml); more than 8 for a steadier figure

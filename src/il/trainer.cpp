@@ -122,7 +122,8 @@ void TrainerConfig::validate() const {
           "learning rates must be positive");
   require(discriminator_weight_decay >= 0 && gradient_penalty >= 0,
           "discriminator_weight_decay and gradient_penalty must be >= 0");
-  require(bc_pretrain_epochs >= 0, "bc_pretrain_epochs must be >= 0");
+  require(bc_pretrain_epochs >= 0 && bc_interleave_epochs >= 0,
+          "bc_pretrain_epochs and bc_interleave_epochs must be >= 0");
   require(posterior_epochs >= 1 && bc_epochs >= 1 && bc_minibatch >= 1,
           "posterior_epochs, bc_epochs and bc_minibatch must be positive");
   require(eval_every >= 1 && eval_episodes >= 1 && final_episodes >= 1 &&
@@ -255,12 +256,13 @@ void Trainer::State::build() {
   if (algo.directed_info) ppo_config.entropy_high += config.di_entropy;
   ppo = std::make_unique<Ppo>(policy, ppo_config);
   scaler = std::make_unique<RewardScaler>(config.ppo.envs, config.ppo.gamma);
-  if (algo.imitation == "bc") {
+  if (algo.imitation == "bc" || config.bc_interleave_epochs > 0) {
     std::vector<torch::Tensor> params = policy->high_level_parameters();
     for (const auto& t : policy->low_level_parameters()) params.push_back(t);
     bc_optimizer = std::make_unique<torch::optim::Adam>(
         params, torch::optim::AdamOptions(config.bc_lr));
-  } else {
+  }
+  if (algo.imitation != "bc") {
     discriminator =
         Discriminator(collector->observation_size(), collector->action_size(),
                       algo.hierarchical ? options() : 0, config.discriminator);
@@ -826,6 +828,11 @@ TrainerProgress Trainer::iterate() {
     }
     p.ppo = s.ppo->update(rollout, rewards, progress);
     p.time_ppo = since(phase);
+    if (s.config.bc_interleave_epochs > 0) {
+      // Means only: AIRL's -log pi reward sets the std.
+      s.behaviour_cloning(s.config.bc_interleave_epochs, *s.bc_optimizer,
+                          s.config.e_step, false, p);
+    }
   }
   ++s.iteration;
   p.iteration = s.iteration;

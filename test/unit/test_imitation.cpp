@@ -445,6 +445,45 @@ TEST(Trainer, WarmStartFitsTheStdOnlyWhenAsked) {
   EXPECT_NEAR(kept, start, 0.2);
 }
 
+// bc_interleave_epochs clones the demos after every PPO update: the policy's
+// mean actions end nearer the demos' than PPO alone leaves them.
+TEST(Trainer, InterleavedCloningPullsTheMeansToTheDemos) {
+  const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  const auto matrix = [](const DemoMatrix& m) {
+    return torch::from_blob(const_cast<double*>(m.data()), {m.rows(), m.cols()},
+                            torch::kDouble)
+        .to(torch::kFloat);
+  };
+  const torch::Tensor observations = matrix(demos.episodes[0].observations);
+  const torch::Tensor actions = matrix(demos.episodes[0].actions);
+  const auto action_error = [&](int epochs) {
+    TrainerConfig config = tiny_config("airl");  // flat: one mean per state
+    config.bc_interleave_epochs = epochs;
+    config.iterations = 4;
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR,
+                    fresh_dir("interleave" + std::to_string(epochs)));
+    std::atomic<bool> stop{false};
+    run_training(trainer, stop, [&](const TrainerProgress& p) {
+      EXPECT_EQ(std::isfinite(p.bc_loss), epochs > 0);
+    });
+    torch::NoGradGuard no_grad;
+    Policy policy = trainer.policy();
+    const torch::Tensor option = torch::zeros({actions.size(0)}, torch::kLong);
+    const torch::Tensor mean =
+        policy->action_distribution(policy->normalize(observations), option)
+            .mean;
+    return (mean.clamp(-1, 1) - actions.clamp(-1, 1))
+        .pow(2)
+        .mean()
+        .item<double>();
+  };
+  const double alone = action_error(0);
+  const double cloned = action_error(5);
+  RecordProperty("action_mse",
+                 std::to_string(alone) + " " + std::to_string(cloned));
+  EXPECT_LT(cloned, 0.5 * alone);
+}
+
 // discriminator_max_accuracy stops an update once the discriminator tells
 // that share of its samples apart: a bound near chance stops whole updates
 // (no epoch, so no loss), unless discriminator_min_epochs makes every update

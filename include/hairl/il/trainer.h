@@ -93,6 +93,9 @@ struct TrainerConfig {
   // false: the warm start fits the low level's means only, leaving its std
   // where it starts (config/hairl.yaml says why).
   bool bc_pretrain_fits_std = true;
+  // Behaviour-cloning epochs over the demos after every PPO update of an
+  // adversarial algo (means only; the E-step's labels); 0: none (the paper).
+  int bc_interleave_epochs = 0;
   int eval_every = 5;
   int eval_episodes = 8;
   // Deterministic episodes of the final evaluation (result.yaml).
@@ -137,6 +140,7 @@ struct TrainerConfig {
     v("bc_lr", bc_lr);
     v("bc_pretrain_epochs", bc_pretrain_epochs);
     v("bc_pretrain_fits_std", bc_pretrain_fits_std);
+    v("bc_interleave_epochs", bc_interleave_epochs);
     v("eval_every", eval_every);
     v("eval_episodes", eval_episodes);
     v("final_episodes", final_episodes);
