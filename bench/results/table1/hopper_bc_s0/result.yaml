@@ -1,0 +1,15 @@
+task: hopper
+algo: bc
+seed: 0
+iterations: 2000
+env_steps: 0
+seconds: 314.3822245
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3591.194131
+final_episodes: 20
+final_mean: 3586.59093
+final_std: 3.528943778
+final_min: 3578.32724
+final_max: 3590.849192
+policy: /work/main/bench/results/table1/hopper_bc_s0/policy.pt
