@@ -521,7 +521,9 @@ TEST(Trainer, StopsTheDiscriminatorAtItsAccuracyBound) {
         ++stopped;
         const double d = (p.expert_accuracy + p.policy_accuracy) / 2;
         EXPECT_GE(d, bound);
-        if (c.gate == "d_and_f") EXPECT_GE(p.f_accuracy, bound);
+        if (c.gate == "d_and_f") {
+          EXPECT_GE(p.f_accuracy, bound);
+        }
       }
     });
     if (bound < 1 && min_epochs == 0) {
