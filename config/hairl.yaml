@@ -116,7 +116,10 @@ bc_pretrain_epochs: 20    # behaviour-cloning epochs before adversarial training
 # adversarial algo (the low level's means and the high level, on the
 # E-step's labels, with bc_lr; the std is left to AIRL's -log pi reward).
 # A regulariser that keeps the policy near the demos while the reward is
-# learned; 0: none (the paper).
+# learned; 0: none (the paper). Measured at 1 on Hopper (README): the
+# deterministic policy becomes BC's (seed 1: 3,333-3,477 over iterations
+# 500-1,500) while the discriminator is defeated (expert accuracy 0.00: the
+# cloned means put the expert's actions where log pi is highest).
 bc_interleave_epochs: 0
 eval_every: 5             # iterations between evaluations (reference 5)
 eval_episodes: 8          # deterministic episodes per evaluation (reference 8)
