@@ -46,6 +46,8 @@ airl_option_temperature: 1.0
 # into one option, which the low level never trained to hold (Hopper seed 1:
 # sampled 3,314, argmax 2,243; README). These environments train the low
 # level on the option sequences the argmax makes. 0: none (the paper).
+# Measured at 2 on Hopper: seed 2 ended at 3,354 (default 2,815), seeds 0 and
+# 1 decayed earlier than the default (README).
 argmax_option_envs: 0
 # Learn the reward of the absorbing state that follows a termination (Kostrikov
 # et al., Discriminator-Actor-Critic, 2019): the discriminator scores it like
