@@ -275,6 +275,24 @@ std::string fresh_dir(const std::string& name) {
   return dir;
 }
 
+// A demo matrix as a float tensor (a copy).
+torch::Tensor demo_tensor(const DemoMatrix& m) {
+  return torch::from_blob(const_cast<double*>(m.data()), {m.rows(), m.cols()},
+                          torch::kDouble)
+      .to(torch::kFloat);
+}
+
+// What validate() refuses the config with; empty when it accepts it (so
+// every find below fails then).
+std::string refusal(const TrainerConfig& c) {
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
 std::string read_all(const std::string& path) {
   std::ifstream in(path);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -283,13 +301,8 @@ std::string read_all(const std::string& path) {
 TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   TrainerConfig c;
   c.algo = "hairll";
-  try {
-    c.validate();
-    FAIL() << "an unknown algo was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("hairll"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("option_gail"), std::string::npos);
-  }
+  EXPECT_NE(refusal(c).find("hairll"), std::string::npos);
+  EXPECT_NE(refusal(c).find("option_gail"), std::string::npos);
   c = TrainerConfig();
   c.e_step = "guess";
   EXPECT_THROW(c.validate(), std::invalid_argument);
@@ -299,39 +312,16 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
     EXPECT_NO_THROW(c.validate()) << form;
   }
   c.airl_reward = "exp";
-  try {
-    c.validate();
-    FAIL() << "an unknown airl_reward was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("softplus"), std::string::npos);
-  }
+  EXPECT_NE(refusal(c).find("softplus"), std::string::npos);
   c = TrainerConfig();
   c.airl_option_temperature = -1;
-  try {
-    c.validate();
-    FAIL() << "a negative airl_option_temperature was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("airl_option_temperature"),
-              std::string::npos);
-  }
+  EXPECT_NE(refusal(c).find("airl_option_temperature"), std::string::npos);
   c = TrainerConfig();
   c.argmax_option_envs = c.ppo.envs;  // the high level would learn nothing
-  try {
-    c.validate();
-    FAIL() << "argmax_option_envs = ppo.envs was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("argmax_option_envs is 8"),
-              std::string::npos);
-  }
+  EXPECT_NE(refusal(c).find("argmax_option_envs is 8"), std::string::npos);
   c = TrainerConfig();
   c.discriminator_gate = "g";
-  try {
-    c.validate();
-    FAIL() << "an unknown discriminator_gate was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("discriminator_gate is 'g'"),
-              std::string::npos);
-  }
+  EXPECT_NE(refusal(c).find("discriminator_gate is 'g'"), std::string::npos);
   c = TrainerConfig();
   c.final_episodes = 0;
   EXPECT_THROW(c.validate(), std::invalid_argument);
@@ -417,10 +407,7 @@ TEST(Trainer, AnnealsTheLogStdBound) {
 TEST(Trainer, WarmStartFitsTheStdOnlyWhenAsked) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
   const DemoMatrix& first = demos.episodes[0].observations;
-  const torch::Tensor observations =
-      torch::from_blob(const_cast<double*>(first.data()),
-                       {first.rows(), first.cols()}, torch::kDouble)
-          .to(torch::kFloat);
+  const torch::Tensor observations = demo_tensor(first);
   const auto mean_log_std = [&](int epochs, bool fits_std) {
     TrainerConfig config = tiny_config("hairl");
     config.policy.log_std_max = -1.0;
@@ -449,13 +436,9 @@ TEST(Trainer, WarmStartFitsTheStdOnlyWhenAsked) {
 // mean actions end nearer the demos' than PPO alone leaves them.
 TEST(Trainer, InterleavedCloningPullsTheMeansToTheDemos) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
-  const auto matrix = [](const DemoMatrix& m) {
-    return torch::from_blob(const_cast<double*>(m.data()), {m.rows(), m.cols()},
-                            torch::kDouble)
-        .to(torch::kFloat);
-  };
-  const torch::Tensor observations = matrix(demos.episodes[0].observations);
-  const torch::Tensor actions = matrix(demos.episodes[0].actions);
+  const torch::Tensor observations =
+      demo_tensor(demos.episodes[0].observations);
+  const torch::Tensor actions = demo_tensor(demos.episodes[0].actions);
   const auto action_error = [&](int epochs) {
     TrainerConfig config = tiny_config("airl");  // flat: one mean per state
     config.bc_interleave_epochs = epochs;
