@@ -39,6 +39,16 @@ airl_temperature: 1.0
 # training returns fell to ~1,700 by iteration 1,000; Walker2d seed 0 stood
 # still), so the option entropy it pays for helps training.
 airl_option_temperature: 1.0
+# The low level's log pi in AIRL's D = exp f / (exp f + pi) and its reward.
+# sampled: the Gaussian density of the sampled action, and of the clipped
+# action for the demos (the reference, which ignores the clipping). executed:
+# the likelihood of the action the robot executed, for both: inside the
+# control range the density, at a bound the mass of the tail beyond it (every
+# action past the bound executes as the bound). Hopper's expert saturates
+# 30-59 % of two actuators' steps, and under "sampled" a policy whose mean
+# sits anywhere past a bound (executing the same action) has a low density at
+# the expert's clipped action, which lets D tell the expert by log pi alone.
+airl_log_pi: sampled
 # Environments (of ppo.envs) whose rollouts take the argmax option, with
 # sampled actions; the high level learns from the others only. The paper's
 # evaluation takes the argmax option, and an SA high level whose switches

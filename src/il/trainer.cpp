@@ -94,6 +94,9 @@ void TrainerConfig::validate() const {
           "'; expected 'logit', 'd' or 'softplus'");
   require(airl_temperature > 0, "airl_temperature must be positive");
   require(airl_option_temperature >= 0, "airl_option_temperature must be >= 0");
+  require(
+      airl_log_pi == "sampled" || airl_log_pi == "executed",
+      "airl_log_pi is '" + airl_log_pi + "'; expected 'sampled' or 'executed'");
   require(argmax_option_envs >= 0 && argmax_option_envs < ppo.envs,
           "argmax_option_envs is " + std::to_string(argmax_option_envs) +
               "; expected 0 to ppo.envs - 1 (" + std::to_string(ppo.envs - 1) +
@@ -226,9 +229,15 @@ struct Trainer::State {
   torch::Tensor imitation_rewards(const Rollout& rollout);
   // The policy's reward for a discriminator logit (by algo, airl_reward).
   torch::Tensor reward_of(const torch::Tensor& logit) const;
-  // tau_H log pi_H + tau log pi_L, the policy's term in AIRL's D.
+  // tau_H log pi_H + tau log pi_L, the policy's term in AIRL's D, for
+  // samples whose log pi_L of the sampled action is `log_prob_low`. With
+  // airl_log_pi "executed", log pi_L is that of the `executed` action under
+  // the policy's Gaussian at (`normalized`, `options`) instead.
   torch::Tensor airl_log_pi(const torch::Tensor& log_prob_high,
-                            const torch::Tensor& log_prob_low) const;
+                            const torch::Tensor& log_prob_low,
+                            const torch::Tensor& normalized,
+                            const torch::Tensor& options,
+                            const torch::Tensor& executed) const;
   torch::Tensor train_posterior(const Rollout& rollout, TrainerProgress& p);
   // fit_std false: the low level's log-std gets no gradient (only the means
   // are fitted).
@@ -535,14 +544,19 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
   const bool airl = algo.imitation == "airl";
   const torch::Tensor demo_prev =
       previous_options(labels, demo_segments, policy->initial_option());
+  // The discriminator sees the executed actions.
+  const torch::Tensor policy_actions = limits->clip(rollout.actions);
   // log pi of each sample under the current policy (AIRL's D needs it).
   torch::Tensor demo_log_pi, policy_log_pi;
   if (airl) {
     torch::NoGradGuard no_grad;
     const PolicyEvaluation ev = hairl::evaluate(
         *policy, demo_normalized, demo_prev, labels, demo_actions);
-    demo_log_pi = airl_log_pi(ev.log_prob_high, ev.log_prob_low);
-    policy_log_pi = airl_log_pi(rollout.log_prob_high, rollout.log_prob_low);
+    demo_log_pi = airl_log_pi(ev.log_prob_high, ev.log_prob_low,
+                              demo_normalized, labels, demo_actions);
+    policy_log_pi =
+        airl_log_pi(rollout.log_prob_high, rollout.log_prob_low,
+                    rollout.observations, rollout.options, policy_actions);
   }
   const int64_t policy_rows = rollout.observations.size(0);
   const int64_t demo_rows = demo_normalized.size(0);
@@ -551,8 +565,6 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
       rollout.terminated.sum().item<double>() / policy_rows;
   const double demo_absorbing =
       static_cast<double>(demo_terminations) / demo_rows;
-  // The discriminator sees the executed actions.
-  const torch::Tensor policy_actions = limits->clip(rollout.actions);
   // The shares of this update's samples, expert and policy, that D tells
   // apart, and f's own best-threshold accuracy (what f adds to log pi).
   struct Accuracy {
@@ -667,14 +679,15 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
 
 torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
   torch::NoGradGuard no_grad;
-  const torch::Tensor f =
-      discriminator->forward(rollout.observations, rollout.prev_options,
-                             rollout.options, limits->clip(rollout.actions));
+  const torch::Tensor executed = limits->clip(rollout.actions);
+  const torch::Tensor f = discriminator->forward(
+      rollout.observations, rollout.prev_options, rollout.options, executed);
   // logit(D) = f - log pi = log D - log(1 - D), the paper's AIRL reward.
   const torch::Tensor logit =
       algo.imitation == "gail"
           ? f
-          : f - airl_log_pi(rollout.log_prob_high, rollout.log_prob_low);
+          : f - airl_log_pi(rollout.log_prob_high, rollout.log_prob_low,
+                            rollout.observations, rollout.options, executed);
   torch::Tensor rewards = reward_of(logit);
   if (config.absorbing) {
     // A terminal step's value: the absorbing state's reward forever after.
@@ -686,11 +699,21 @@ torch::Tensor Trainer::State::imitation_rewards(const Rollout& rollout) {
   return rewards;
 }
 
-torch::Tensor Trainer::State::airl_log_pi(
-    const torch::Tensor& log_prob_high,
-    const torch::Tensor& log_prob_low) const {
+torch::Tensor Trainer::State::airl_log_pi(const torch::Tensor& log_prob_high,
+                                          const torch::Tensor& log_prob_low,
+                                          const torch::Tensor& normalized,
+                                          const torch::Tensor& options,
+                                          const torch::Tensor& executed) const {
+  torch::Tensor low = log_prob_low;
+  if (config.airl_log_pi == "executed") {
+    torch::NoGradGuard no_grad;
+    const EvalMode eval_mode(*policy);
+    low = clipped_gaussian_log_prob(
+        policy->action_distribution(normalized, options), executed,
+        limits->low(), limits->high());
+  }
   return config.airl_option_temperature * log_prob_high +
-         config.airl_temperature * log_prob_low;
+         config.airl_temperature * low;
 }
 
 torch::Tensor Trainer::State::reward_of(const torch::Tensor& logit) const {

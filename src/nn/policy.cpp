@@ -149,6 +149,29 @@ torch::Tensor gaussian_log_prob(const GaussianParams& params,
   return (-0.5 * z.pow(2) - params.log_std - 0.5 * std::log(2 * M_PI)).sum(-1);
 }
 
+torch::Tensor clipped_gaussian_log_prob(const GaussianParams& params,
+                                        const torch::Tensor& executed,
+                                        const torch::Tensor& low,
+                                        const torch::Tensor& high) {
+  const torch::Tensor inv_std = torch::exp(-params.log_std);
+  const torch::Tensor z = (executed - params.mean) * inv_std;
+  const torch::Tensor density =
+      -0.5 * z.pow(2) - params.log_std - 0.5 * std::log(2 * M_PI);
+  // log P(A >= high) = log Phi((mean - high) / std), and likewise below; a
+  // dimension away from its bound takes 0 there, so that no infinite bound
+  // reaches log_ndtr (whose gradient at -inf is NaN).
+  const torch::Tensor at_high = executed >= high;
+  const torch::Tensor at_low = executed <= low;
+  const torch::Tensor zero = torch::zeros_like(z);
+  const torch::Tensor upper_tail = torch::special::log_ndtr(
+      torch::where(at_high, (params.mean - high) * inv_std, zero));
+  const torch::Tensor lower_tail = torch::special::log_ndtr(
+      torch::where(at_low, (low - params.mean) * inv_std, zero));
+  return torch::where(at_high, upper_tail,
+                      torch::where(at_low, lower_tail, density))
+      .sum(-1);
+}
+
 torch::Tensor gaussian_entropy(const GaussianParams& params) {
   return (params.log_std + 0.5 * (1.0 + std::log(2 * M_PI))).sum(-1);
 }

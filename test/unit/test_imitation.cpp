@@ -317,6 +317,9 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   c.airl_option_temperature = -1;
   EXPECT_NE(refusal(c).find("airl_option_temperature"), std::string::npos);
   c = TrainerConfig();
+  c.airl_log_pi = "clipped";
+  EXPECT_NE(refusal(c).find("airl_log_pi is 'clipped'"), std::string::npos);
+  c = TrainerConfig();
   c.argmax_option_envs = c.ppo.envs;  // the high level would learn nothing
   EXPECT_NE(refusal(c).find("argmax_option_envs is 8"), std::string::npos);
   c = TrainerConfig();

@@ -237,6 +237,31 @@ TEST(Policy, LogProbAndEntropyAreTheGaussianOnes) {
               2 * 0.5 * (1 + std::log(2 * M_PI)) + std::log(2.0), 1e-6);
 }
 
+TEST(Policy, ClippedLogProbIsTheTailMassAtABoundAndTheDensityInside) {
+  const torch::Tensor mean = torch::tensor({{0.5, -1.0}, {0.5, -1.0}});
+  const torch::Tensor log_std =
+      torch::tensor({{0.0, std::log(2.0)}, {0.0, std::log(2.0)}});
+  const GaussianParams g{mean.clone().requires_grad_(true), log_std};
+  const torch::Tensor executed = torch::tensor({{1.0, -1.0}, {0.2, 0.3}});
+  const torch::Tensor low = torch::tensor({-1.0, -1.0});
+  const torch::Tensor high = torch::tensor({1.0, 1.0});
+  const torch::Tensor lp = clipped_gaussian_log_prob(g, executed, low, high);
+  // Row 0: P(A0 >= 1) for N(0.5, 1), and P(A1 <= -1) = 1/2 at its mean.
+  const double upper_tail = 0.5 * std::erfc(0.5 / std::sqrt(2.0));
+  EXPECT_NEAR(lp[0].item<double>(), std::log(upper_tail) + std::log(0.5), 1e-5);
+  // Row 1: inside the range, the Gaussian's density.
+  EXPECT_NEAR(lp[1].item<double>(),
+              gaussian_log_prob(g, executed)[1].item<double>(), 1e-6);
+  // Unlimited dimensions never reach a bound: the density, with a finite
+  // gradient.
+  const torch::Tensor inf = torch::full({2}, INFINITY);
+  const torch::Tensor unlimited =
+      clipped_gaussian_log_prob(g, executed, -inf, inf);
+  EXPECT_TRUE(torch::allclose(unlimited, gaussian_log_prob(g, executed)));
+  unlimited.sum().backward();
+  EXPECT_TRUE(torch::isfinite(g.mean.grad()).all().item<bool>());
+}
+
 TEST(Policy, FlatPolicyIsTheOneOptionCase) {
   PolicyConfig c = small_config();
   c.kind = "flat";

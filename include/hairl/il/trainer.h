@@ -56,6 +56,10 @@ struct TrainerConfig {
   // The same weight for the high level's log pi (the option choice's
   // entropy); 0: the reward does not pay for uncertain option choices.
   double airl_option_temperature = 1.0;
+  // The low level's log pi in AIRL's D and reward: "sampled", the density of
+  // the sampled action (of the clipped one for the demos, as the reference);
+  // "executed", the likelihood of the executed (clipped) action for both.
+  std::string airl_log_pi = "sampled";
   // The low level's log-std bound falls linearly by this much over the run,
   // from policy.log_std_max (0: fixed). AIRL's -log pi term holds the std
   // at its bound, so the bound is the exploration schedule.
@@ -121,6 +125,7 @@ struct TrainerConfig {
     v("airl_reward", airl_reward);
     v("airl_temperature", airl_temperature);
     v("airl_option_temperature", airl_option_temperature);
+    v("airl_log_pi", airl_log_pi);
     v("argmax_option_envs", argmax_option_envs);
     v("absorbing", absorbing);
     v("log_std_max_drop", log_std_max_drop);

@@ -205,5 +205,12 @@ PolicyEvaluation evaluate(PolicyImpl& policy, const torch::Tensor& normalized,
 torch::Tensor gaussian_log_prob(const GaussianParams& params,
                                 const torch::Tensor& action);
 torch::Tensor gaussian_entropy(const GaussianParams& params);
+// log pi of an action executed after clipping to [low, high] (per dimension,
+// +-infinity where unlimited): the Gaussian's density inside the range, and
+// at a bound the mass of the tail beyond it, where every such action lands.
+torch::Tensor clipped_gaussian_log_prob(const GaussianParams& params,
+                                        const torch::Tensor& executed,
+                                        const torch::Tensor& low,
+                                        const torch::Tensor& high);
 
 }  // namespace hairl

@@ -22,6 +22,8 @@ class ControlLimits {
  public:
   explicit ControlLimits(const mjModel& model);
   torch::Tensor clip(const torch::Tensor& actions) const;
+  const torch::Tensor& low() const { return low_; }
+  const torch::Tensor& high() const { return high_; }
 
  private:
   torch::Tensor low_, high_;  // float, +-infinity where unlimited

@@ -1,0 +1,15 @@
+task: hopper
+algo: bc
+seed: 1
+iterations: 2000
+env_steps: 0
+seconds: 425.4116477
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3590.240616
+final_episodes: 20
+final_mean: 3583.673525
+final_std: 4.019179487
+final_min: 3574.761358
+final_max: 3591.424577
+policy: /work/main/bench/results/table1/hopper_bc_s1/policy.pt
