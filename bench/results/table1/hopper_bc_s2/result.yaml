@@ -1,0 +1,15 @@
+task: hopper
+algo: bc
+seed: 2
+iterations: 2000
+env_steps: 0
+seconds: 375.8850306
+demo_steps: 1000
+demo_return: 3591.253876
+best_eval_return: 3590.474318
+final_episodes: 20
+final_mean: 3587.224962
+final_std: 3.213001725
+final_min: 3582.992087
+final_max: 3594.18739
+policy: /work/main/bench/results/table1/hopper_bc_s2/policy.pt

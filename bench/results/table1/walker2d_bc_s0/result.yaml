@@ -1,0 +1,15 @@
+task: walker2d
+algo: bc
+seed: 0
+iterations: 2000
+env_steps: 0
+seconds: 649.6350307
+demo_steps: 5000
+demo_return: 5200.283595
+best_eval_return: 5217.754563
+final_episodes: 20
+final_mean: 3216.853454
+final_std: 2101.891651
+final_min: 314.6588482
+final_max: 5265.521672
+policy: /work/main/bench/results/table1/walker2d_bc_s0/policy.pt

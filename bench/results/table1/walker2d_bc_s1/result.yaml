@@ -1,0 +1,15 @@
+task: walker2d
+algo: bc
+seed: 1
+iterations: 2000
+env_steps: 0
+seconds: 632.1671342
+demo_steps: 5000
+demo_return: 5227.313138
+best_eval_return: 5088.721228
+final_episodes: 20
+final_mean: 4420.83977
+final_std: 1091.87777
+final_min: 1989.347347
+final_max: 5276.637741
+policy: /work/main/bench/results/table1/walker2d_bc_s1/policy.pt

@@ -1,0 +1,15 @@
+task: walker2d
+algo: bc
+seed: 2
+iterations: 2000
+env_steps: 0
+seconds: 651.2484497
+demo_steps: 5000
+demo_return: 5209.111951
+best_eval_return: 5249.114051
+final_episodes: 20
+final_mean: 4654.000755
+final_std: 1044.48705
+final_min: 1779.725567
+final_max: 5282.958701
+policy: /work/main/bench/results/table1/walker2d_bc_s2/policy.pt
