@@ -48,6 +48,9 @@ airl_option_temperature: 1.0
 # 30-59 % of two actuators' steps, and under "sampled" a policy whose mean
 # sits anywhere past a bound (executing the same action) has a low density at
 # the expert's clipped action, which lets D tell the expert by log pi alone.
+# Measured mixed on Hopper (README): seed 1 ended at 3,164 (sampled: 1,979),
+# seeds 0 and 2 did worse than sampled by iterations 1,000 and 750; Walker2d
+# seed 1 still stood.
 airl_log_pi: sampled
 # Environments (of ppo.envs) whose rollouts take the argmax option, with
 # sampled actions; the high level learns from the others only. The paper's
