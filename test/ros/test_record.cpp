@@ -112,11 +112,19 @@ TEST(Record, TrainerRecordsDemosOnRequestAndRefusesASecondRecording) {
 TEST(Record, CtrlCMidEpisodeKeepsEveryFinishedEpisode) {
   const std::string bag = ::testing::TempDir() + "hairl_ctrlc_" +
                           std::to_string(::getpid()) + ".bag";
-  // An unbounded recording interrupted after 3 s (about nine episodes).
+  // An unbounded recording interrupted by Ctrl-C once it has logged its
+  // second episode (within 60 s), not after a fixed time, which a loaded
+  // machine may not fill. rosrun execs the node, so $! is the recorder.
+  const std::string log = bag + ".log";
   const std::string command =
-      "timeout -s INT 3 rosrun hairl demo_recorder __name:=ctrlc_recorder "
-      "_bag:=" +
-      bag + " _episodes:=0 2>&1";
+      "rosrun hairl demo_recorder __name:=ctrlc_recorder _bag:=" + bag +
+      " _episodes:=0 > " + log +
+      " 2>&1 & pid=$!; for i in $(seq 600); do "
+      "grep -q ' 2 so far' " +
+      log +
+      " && break; sleep 0.1; done; "
+      "kill -INT $pid; wait $pid; cat " +
+      log + "; rm -f " + log;
   const std::string text = hairl::test::run_command(command).output;
   ASSERT_TRUE(exists(bag)) << text;
   EXPECT_FALSE(exists(bag + ".active"));
