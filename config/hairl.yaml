@@ -32,9 +32,9 @@ di_entropy: 1.0e-4        # high-level entropy bonus with directed information (
 airl_reward: d
 # tau in D = exp f / (exp f + pi^tau), so AIRL's reward is f - tau log pi:
 # the weight of the policy's own entropy (the paper and reference: 1).
-# 0.1 measured on Hopper (README): seed 1 ended at 3,390 (tau 1: 1,979); D
-# no longer tells the samples apart by log pi alone, so the accuracy gate lets the
-# discriminator train all run; the default stays 1 until three seeds finish.
+# 0.1 measured on Hopper (README): seed 1 ended at 3,390 (tau 1: 1,979).
+# D no longer tells the samples apart by log pi alone, so the accuracy gate
+# lets the discriminator train; the default stays 1 until three seeds finish.
 airl_temperature: 1.0
 # tau_H, the same weight for the high level's log pi: D = exp f / (exp f +
 # pi_H^tau_H pi_L^tau). 1: the paper; the reward then pays for uncertain
