@@ -17,6 +17,13 @@ constexpr double kNormalizedClip = 10.0;
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument("policy config: " + message);
 }
+
+// log N(action; mean, exp(log_std)) per action dimension.
+torch::Tensor gaussian_log_density(const GaussianParams& params,
+                                   const torch::Tensor& action) {
+  const torch::Tensor z = (action - params.mean) * torch::exp(-params.log_std);
+  return -0.5 * z.pow(2) - params.log_std - 0.5 * std::log(2 * M_PI);
+}
 }  // namespace
 
 void PolicyConfig::validate() const {
@@ -145,30 +152,27 @@ Policy make_policy(int observation_size, int action_size,
 
 torch::Tensor gaussian_log_prob(const GaussianParams& params,
                                 const torch::Tensor& action) {
-  const torch::Tensor z = (action - params.mean) * torch::exp(-params.log_std);
-  return (-0.5 * z.pow(2) - params.log_std - 0.5 * std::log(2 * M_PI)).sum(-1);
+  return gaussian_log_density(params, action).sum(-1);
 }
 
 torch::Tensor clipped_gaussian_log_prob(const GaussianParams& params,
                                         const torch::Tensor& executed,
                                         const torch::Tensor& low,
                                         const torch::Tensor& high) {
-  const torch::Tensor inv_std = torch::exp(-params.log_std);
-  const torch::Tensor z = (executed - params.mean) * inv_std;
-  const torch::Tensor density =
-      -0.5 * z.pow(2) - params.log_std - 0.5 * std::log(2 * M_PI);
   // log P(A >= high) = log Phi((mean - high) / std), and likewise below; a
   // dimension away from its bound takes 0 there, so that no infinite bound
   // reaches log_ndtr (whose gradient at -inf is NaN).
+  const torch::Tensor inv_std = torch::exp(-params.log_std);
   const torch::Tensor at_high = executed >= high;
   const torch::Tensor at_low = executed <= low;
-  const torch::Tensor zero = torch::zeros_like(z);
+  const torch::Tensor zero = torch::zeros_like(executed);
   const torch::Tensor upper_tail = torch::special::log_ndtr(
       torch::where(at_high, (params.mean - high) * inv_std, zero));
   const torch::Tensor lower_tail = torch::special::log_ndtr(
       torch::where(at_low, (low - params.mean) * inv_std, zero));
   return torch::where(at_high, upper_tail,
-                      torch::where(at_low, lower_tail, density))
+                      torch::where(at_low, lower_tail,
+                                   gaussian_log_density(params, executed)))
       .sum(-1);
 }
 
