@@ -248,6 +248,14 @@ Demonstrations scripted_demos(const std::string& task_name, int episodes,
 TrainerConfig tiny_config(const std::string& algo) {
   TrainerConfig c;
   c.algo = algo;
+  // The paper's settings, which the learning tests' margins were measured
+  // at: no warm start, no accuracy gate, a fixed std bound of 1, lr 3e-4.
+  c.bc_pretrain_epochs = 0;
+  c.discriminator_max_accuracy = 1.0;
+  c.log_std_max_drop = 0.0;
+  c.policy.log_std_init = 0.0;
+  c.policy.log_std_max = 0.0;
+  c.ppo.lr_high = c.ppo.lr_low = c.ppo.lr_critic = 3e-4;
   c.iterations = 4;
   c.demo_steps = 0;
   c.ppo.envs = 2;
@@ -335,6 +343,15 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   const TrainerConfig again =
       read_trainer_config(Config::from_string(trainer_config_to_yaml(custom)));
   EXPECT_EQ(trainer_config_to_yaml(again), trainer_config_to_yaml(custom));
+}
+
+// One set of defaults: a TrainerConfig{} (what library users and the tests
+// start from) is the configuration the package ships.
+TEST(TrainerConfig, DefaultsAreTheShippedConfig) {
+  const std::string shipped = HAIRL_MODEL_DIR "/../config/hairl.yaml";
+  EXPECT_EQ(
+      trainer_config_to_yaml(TrainerConfig()),
+      trainer_config_to_yaml(read_trainer_config(Config::from_file(shipped))));
 }
 
 TEST(Trainer, RefusesDemosOfAnotherTask) {

@@ -63,7 +63,7 @@ struct TrainerConfig {
   // The low level's log-std bound falls linearly by this much over the run,
   // from policy.log_std_max (0: fixed). AIRL's -log pi term holds the std
   // at its bound, so the bound is the exploration schedule.
-  double log_std_max_drop = 0.0;
+  double log_std_max_drop = 1.0;
   // Environments (of ppo.envs) whose rollouts take the argmax option, with
   // sampled actions: the low level learns the deterministic policy's option
   // sequences; the high level learns from the others only.
@@ -75,7 +75,7 @@ struct TrainerConfig {
   int discriminator_epochs = 10;
   // An update stops before an epoch once the discriminator tells this share of
   // its samples apart (the mean of expert and policy accuracy); 1: never.
-  double discriminator_max_accuracy = 1.0;
+  double discriminator_max_accuracy = 0.8;
   // What the gate above measures: "d", D's accuracy; "d_and_f", the lower of
   // D's and f's own best-threshold accuracy. AIRL's D = exp f / (exp f + pi)
   // can tell the samples apart by log pi alone, with f learning nothing.
@@ -93,7 +93,7 @@ struct TrainerConfig {
   int bc_minibatch = 256;
   double bc_lr = 1e-3;
   // Behaviour-cloning epochs before adversarial training (a warm start).
-  int bc_pretrain_epochs = 0;
+  int bc_pretrain_epochs = 20;
   // false: the warm start fits the low level's means only, leaving its std
   // where it starts (config/hairl.yaml says why).
   bool bc_pretrain_fits_std = true;
@@ -110,6 +110,16 @@ struct TrainerConfig {
   PpoConfig ppo;
   DiscriminatorConfig discriminator;
   PosteriorConfig posterior;
+
+  // The defaults are config/hairl.yaml's (a test holds them equal), so a
+  // partial YAML file changes only what it names. Where the trainer's policy
+  // and PPO settings differ from those structs' own (config/hairl.yaml says
+  // why), they are set here.
+  TrainerConfig() {
+    policy.log_std_init = -0.5;
+    policy.log_std_max = -1.0;
+    ppo.lr_high = ppo.lr_low = ppo.lr_critic = 1e-4;
+  }
 
   template <class V>
   void visit(V& v) {
