@@ -32,10 +32,11 @@ di_entropy: 1.0e-4        # high-level entropy bonus with directed information (
 airl_reward: d
 # tau in D = exp f / (exp f + pi^tau), so AIRL's reward is f - tau log pi:
 # the weight of the policy's own entropy (the paper and reference: 1).
-# 0.1 measured on Hopper (README): seed 1 ended at 3,390 (tau 1: 1,979).
-# D no longer tells the samples apart by log pi alone, so the accuracy gate
-# lets the discriminator train; the default stays 1 until three seeds finish.
-airl_temperature: 1.0
+# At 1, once the std bound falls D tells the samples apart by log pi alone,
+# the accuracy gate closes and the policy optimises a frozen f. At 0.1 the
+# discriminator keeps training; measured on Hopper (README), seeds 0/1/2
+# ended at 3,331 / 3,390 / 3,305 (tau 1: 3,284 / 1,979 / 2,815).
+airl_temperature: 0.1
 # tau_H, the same weight for the high level's log pi: D = exp f / (exp f +
 # pi_H^tau_H pi_L^tau). 1: the paper; the reward then pays for uncertain
 # option choices too. 0 measured worse (Hopper seed 1: confident options,

@@ -249,7 +249,9 @@ TrainerConfig tiny_config(const std::string& algo) {
   TrainerConfig c;
   c.algo = algo;
   // The paper's settings, which the learning tests' margins were measured
-  // at: no warm start, no accuracy gate, a fixed std bound of 1, lr 3e-4.
+  // at: no warm start, no accuracy gate, a fixed std bound of 1, lr 3e-4,
+  // tau 1.
+  c.airl_temperature = 1.0;
   c.bc_pretrain_epochs = 0;
   c.discriminator_max_accuracy = 1.0;
   c.log_std_max_drop = 0.0;

@@ -52,7 +52,7 @@ struct TrainerConfig {
   std::string airl_reward = "d";   // d | logit | softplus (config/hairl.yaml)
   // tau in D = exp f / (exp f + pi^tau): the weight of the policy's
   // entropy in AIRL's reward f - tau log pi (the paper: 1).
-  double airl_temperature = 1.0;
+  double airl_temperature = 0.1;
   // The same weight for the high level's log pi (the option choice's
   // entropy); 0: the reward does not pay for uncertain option choices.
   double airl_option_temperature = 1.0;

@@ -8,12 +8,17 @@ il_weight: 1
 di_weight: 0.0001
 di_entropy: 0.0001
 airl_reward: "d"
-airl_temperature: 1
+airl_temperature: 0.10000000000000001
+airl_option_temperature: 1
+airl_log_pi: "sampled"
+argmax_option_envs: 0
 absorbing: false
 log_std_max_drop: 1
 discriminator_every: 3
 discriminator_epochs: 10
 discriminator_max_accuracy: 0.80000000000000004
+discriminator_gate: "d"
+discriminator_min_epochs: 0
 discriminator_minibatch: 256
 discriminator_lr: 0.001
 discriminator_weight_decay: 3.0000000000000001e-05
@@ -24,6 +29,8 @@ bc_epochs: 10
 bc_minibatch: 256
 bc_lr: 0.001
 bc_pretrain_epochs: 20
+bc_pretrain_fits_std: true
+bc_interleave_epochs: 0
 eval_every: 5
 eval_episodes: 8
 final_episodes: 20

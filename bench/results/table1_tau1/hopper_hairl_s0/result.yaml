@@ -1,0 +1,15 @@
+task: hopper
+algo: hairl
+seed: 0
+iterations: 2000
+env_steps: 8192000
+seconds: 2980.59933
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3484.669003
+final_episodes: 20
+final_mean: 3283.957353
+final_std: 8.844389954
+final_min: 3268.766078
+final_max: 3301.256877
+policy: /work/main/bench/results/table1/hopper_hairl_s0/policy.pt

@@ -1,0 +1,15 @@
+task: hopper
+algo: hairl
+seed: 1
+iterations: 2000
+env_steps: 8192000
+seconds: 3542.362654
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3454.0764
+final_episodes: 20
+final_mean: 1978.68996
+final_std: 368.3758651
+final_min: 1457.900692
+final_max: 2559.029616
+policy: /work/main/bench/results/table1/hopper_hairl_s1/policy.pt

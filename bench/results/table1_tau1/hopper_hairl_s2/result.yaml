@@ -1,0 +1,15 @@
+task: hopper
+algo: hairl
+seed: 2
+iterations: 2000
+env_steps: 8192000
+seconds: 6415.49717
+demo_steps: 1000
+demo_return: 3591.253876
+best_eval_return: 3528.199869
+final_episodes: 20
+final_mean: 2814.955457
+final_std: 1113.61961
+final_min: 413.5051917
+final_max: 3440.264818
+policy: /work/main/bench/results/table1/hopper_hairl_s2/policy.pt
