@@ -1,5 +1,5 @@
 # One environment step as the simulator saw it.
-Header header            # stamp: simulation time, monotonic across episodes
+Header header            # stamp: simulation time, monotonic across episodes, never zero
 uint64 episode           # episode id: 1 for the first episode, +1 per reset
 uint32 step              # step index in the episode; 0 is the state after reset
 float64 episode_time     # simulated seconds since the episode started

@@ -406,7 +406,11 @@ class SimNode {
   std::mutex mutex_;  // guards env_, poses_, ticks_, held_action_
   Eigen::VectorXd held_action_;
   uint64_t step_ns_ = 0;
-  uint64_t ticks_ = 0;  // simulated time in steps, never reset
+  // Simulated time in steps, never reset. It starts at one step: ROS reads
+  // a zero stamp as unset, and a policy's answer to a zero-stamped first
+  // observation would look unstamped to the stale-action guard and the bag
+  // loader.
+  uint64_t ticks_ = 1;
   ros::Time last_pose_stamp_;
   ros::Time current_stamp_;  // of the last observation published
   hairl::Observation last_observation_;

@@ -46,26 +46,28 @@ void DemoRecording::add(const Observation& observation) {
   }
   const std::vector<uint64_t> stamps = std::move(episode->second);
   started_.erase(episode);
-  // An earlier episode's last action would have come in by now: lost.
-  skipped_ += static_cast<int>(awaiting_last_action_.size());
-  awaiting_last_action_.clear();
+  // Earlier episodes' actions would have come in by now: lost.
+  skipped_ += static_cast<int>(pending_.size());
+  pending_.clear();
+  pending_stamps_.clear();
   if (unstamped_actions_ || stamps.empty()) {
     finish(observation.step);
     return;
   }
-  // The last step's action may still be on its way; every earlier one must
-  // have arrived.
-  for (size_t i = 0; i + 1 < stamps.size(); ++i) {
-    if (action_stamps_.count(stamps[i]) == 0) {
-      ++skipped_;
-      return;
-    }
+  // Actions travel on other connections than the observations, so some may
+  // still be on their way: the episode counts once the last of them is in.
+  PendingEpisode pending{{}, observation.step};
+  for (const uint64_t stamp : stamps) {
+    if (action_stamps_.count(stamp) == 0) pending.missing.insert(stamp);
   }
-  if (action_stamps_.count(stamps.back()) > 0) {
+  if (pending.missing.empty()) {
     finish(observation.step);
-  } else {
-    awaiting_last_action_[stamps.back()] = observation.step;
+    return;
   }
+  for (const uint64_t stamp : pending.missing) {
+    pending_stamps_[stamp] = observation.episode;
+  }
+  pending_[observation.episode] = std::move(pending);
 }
 
 void DemoRecording::finish(uint64_t steps) {
@@ -82,10 +84,14 @@ void DemoRecording::add(const Action& action) {
   }
   const uint64_t stamp = action.header.stamp.toNSec();
   action_stamps_.insert(stamp);
-  const auto awaiting = awaiting_last_action_.find(stamp);
-  if (awaiting != awaiting_last_action_.end()) {
-    finish(awaiting->second);
-    awaiting_last_action_.erase(awaiting);
+  const auto owner = pending_stamps_.find(stamp);
+  if (owner == pending_stamps_.end()) return;
+  const auto episode = pending_.find(owner->second);
+  pending_stamps_.erase(owner);
+  episode->second.missing.erase(stamp);
+  if (episode->second.missing.empty()) {
+    finish(episode->second.steps);
+    pending_.erase(episode);
   }
 }
 

@@ -80,6 +80,8 @@ TEST(Record, TrainerRecordsDemosOnRequestAndRefusesASecondRecording) {
   ros::AsyncSpinner spinner(1);
   spinner.start();
   ASSERT_TRUE(wait_for([&] { return sub.getNumPublishers() > 0; }));
+  // The publisher takes the connection a moment after the probe sees it.
+  ros::WallDuration(1.0).sleep();
   const std::string bag = ::testing::TempDir() + "hairl_service_" +
                           std::to_string(::getpid()) + ".bag";
   hairl::RecordDemos request;
@@ -100,9 +102,16 @@ TEST(Record, TrainerRecordsDemosOnRequestAndRefusesASecondRecording) {
       },
       60.0));
   {
+    // One message per finished episode, then the done one. On a loaded
+    // machine the first can still go out before the publisher has taken the
+    // probe's connection, so only the last episode's is required.
     std::lock_guard<std::mutex> lock(mutex);
+    ASSERT_GE(progress.size(), 2u);
     EXPECT_EQ(progress.back().episodes, 2u);
-    EXPECT_GE(progress.size(), 3u);  // one per episode, then done
+    const hairl::RecordProgress& last_episode = progress[progress.size() - 2];
+    EXPECT_FALSE(last_episode.done);
+    EXPECT_EQ(last_episode.episodes, 2u);
+    EXPECT_LE(progress.size(), 3u);
   }
   const hairl::Demonstrations demos = hairl::load_demo_bags({bag}, "hopper");
   EXPECT_EQ(demos.episodes.size(), 2u);

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <set>
 
 #include "../command.h"
 #include "hairl/ros/demo_bag.h"
@@ -184,10 +185,11 @@ TEST_F(DemoBagTest, UnstampedActionsAreTheOnesHeldAtTheNextObservation) {
   EXPECT_FALSE(d.episodes[0].terminated);
 }
 
-// The last step's action travels on another connection than the terminal
-// observation and may come after it: the episode counts (and the recording
-// keeps writing) until it is in, so every counted episode reads back.
-TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsLastActionIsIn) {
+// Actions travel on other connections than the observations and may come
+// after an episode's terminal observation: the episode counts (and the
+// recording keeps writing) once its last action is in, and is skipped when
+// the next episode ends without it, so every counted episode reads back.
+TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsActionsAreIn) {
   const auto observation = [](uint64_t id, int t, bool end) {
     Observation o;
     o.header.stamp = ros::Time(1.0 + id + t * 0.01);
@@ -204,40 +206,46 @@ TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsLastActionIsIn) {
     a.action.assign(kAct, -static_cast<double>(o.step));
     return a;
   };
-  DemoRecording recording(path("late.bag"), info(), 1);
-  // Episode 0 lost a middle action: skipped.
-  for (int t = 0; t < 3; ++t) {
-    const Observation o = observation(0, t, false);
-    recording.add(o);
-    if (t != 1) recording.add(action(o));
-  }
-  recording.add(observation(0, 3, true));
-  EXPECT_EQ(recording.skipped(), 1);
-  // Episodes 1 and 2 end before their last action: episode 1's never comes,
-  // which is clear once episode 2 has ended; episode 2's comes late.
-  Observation last;
-  for (const uint64_t id : {1, 2}) {
+  // Episode `id` of 3 steps, whose actions at the `late` steps come after
+  // its end (those returned) and whose action at `lost` never comes.
+  DemoRecording recording(path("late.bag"), info(), 2);
+  const auto episode = [&](uint64_t id, std::set<int> late, int lost) {
+    std::vector<Action> withheld;
     for (int t = 0; t < 3; ++t) {
-      last = observation(id, t, false);
-      recording.add(last);
-      if (t < 2) recording.add(action(last));
+      const Observation o = observation(id, t, false);
+      recording.add(o);
+      if (late.count(t)) {
+        withheld.push_back(action(o));
+      } else if (t != lost) {
+        recording.add(action(o));
+      }
     }
     recording.add(observation(id, 3, true));
-  }
-  EXPECT_EQ(recording.skipped(), 2);
+    return withheld;
+  };
+  episode(0, {}, 1);                  // lost a middle action
+  EXPECT_EQ(recording.skipped(), 0);  // not yet known
+  const std::vector<Action> late_middle = episode(1, {1}, -1);
+  EXPECT_EQ(recording.skipped(), 1);  // episode 0, once episode 1 has ended
   EXPECT_EQ(recording.episodes(), 0);
-  EXPECT_FALSE(recording.done());
-  recording.add(action(last));
+  recording.add(late_middle[0]);
   EXPECT_EQ(recording.episodes(), 1);
-  EXPECT_EQ(recording.steps(), 3u);
+  const std::vector<Action> late_last = episode(2, {2}, -1);
+  EXPECT_EQ(recording.episodes(), 1);
+  EXPECT_FALSE(recording.done());
+  recording.add(late_last[0]);
+  EXPECT_EQ(recording.episodes(), 2);
+  EXPECT_EQ(recording.skipped(), 1);
+  EXPECT_EQ(recording.steps(), 6u);
   EXPECT_TRUE(recording.done());
   recording.close();
   DemoLoadReport report;
   const Demonstrations demos = load_demo_bags({path("late.bag")}, "", &report);
-  ASSERT_EQ(demos.episodes.size(), 1u);
+  ASSERT_EQ(demos.episodes.size(), 2u);
   EXPECT_EQ(demos.episodes[0].length(), 3);
-  EXPECT_DOUBLE_EQ(demos.episodes[0].actions(2, 0), -2.0);
-  EXPECT_EQ(report.unanswered_dropped, 2);  // episodes 0 and 1
+  EXPECT_DOUBLE_EQ(demos.episodes[0].actions(1, 0), -1.0);
+  EXPECT_DOUBLE_EQ(demos.episodes[1].actions(2, 0), -2.0);
+  EXPECT_EQ(report.unanswered_dropped, 1);  // episode 0
 }
 
 TEST_F(DemoBagTest, BadBagsAreRefusedNamingFileAndProblem) {

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -34,7 +35,7 @@ class DemoRecording {
   void add(const rosgraph_msgs::Clock& clock);
 
   bool done() const { return wanted_ > 0 && finished_ >= wanted_; }
-  // Whole episodes recorded; `skipped()` ended with actions missing (a last
+  // Whole episodes recorded; `skipped()` ended with actions missing (an
   // action counts as missing once the next episode has ended).
   int episodes() const { return finished_; }
   int skipped() const { return skipped_; }
@@ -55,10 +56,16 @@ class DemoRecording {
   // an episode counts only if the policy's action for each of them came in
   // (one sent before this recorder's subscription was connected is lost).
   std::map<uint64_t, std::vector<uint64_t>> started_;
-  // Ended episodes whose last step's action (on another connection than the
-  // observations) has not come in yet: its stamp -> the episode's steps. The
-  // reader keeps only episodes with every action, so they count when it does.
-  std::map<uint64_t, uint64_t> awaiting_last_action_;
+  // Ended episodes with actions still to come (they travel on other
+  // connections than the observations): episode id -> the stamps they
+  // answer and the episode's steps. The reader keeps only episodes with
+  // every action, so they count when the last comes in.
+  struct PendingEpisode {
+    std::unordered_set<uint64_t> missing;
+    uint64_t steps;
+  };
+  std::map<uint64_t, PendingEpisode> pending_;
+  std::unordered_map<uint64_t, uint64_t> pending_stamps_;  // -> episode id
   std::unordered_set<uint64_t> action_stamps_;
   bool unstamped_actions_ = false;  // a controller that cannot be checked so
 };
