@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "hairl/rl/collector.h"
 #include "hairl/rl/reward_scaler.h"
 #include "hairl/rl/segments.h"
+#include "hairl/sim/task.h"
 
 namespace hairl {
 
@@ -135,21 +137,36 @@ void TrainerConfig::validate() const {
           "threads must be positive");
 }
 
-TrainerConfig read_trainer_config(const Config& config) {
+TrainerConfig read_trainer_config(const Config& config,
+                                  const std::string& task) {
   TrainerConfig trainer;
   std::vector<std::string> known = {"policy", "ppo", "discriminator",
                                     "posterior"};
   detail::KeyCollector keys;
   trainer.visit(keys);
   known.insert(known.end(), keys.keys.begin(), keys.keys.end());
-  config.check_keys(known);
-  detail::ConfigReader reader{config};
-  trainer.visit(reader);
+  const auto read = [&trainer](const Config& settings) {
+    detail::ConfigReader reader{settings};
+    trainer.visit(reader);
+    read_config(settings.section("policy"), trainer.policy);
+    read_config(settings.section("ppo"), trainer.ppo);
+    read_config(settings.section("discriminator"), trainer.discriminator);
+    read_config(settings.section("posterior"), trainer.posterior);
+  };
+  std::vector<std::string> known_with_tasks = known;
+  const std::vector<std::string> tasks = task_names();
+  known_with_tasks.insert(known_with_tasks.end(), tasks.begin(), tasks.end());
+  config.check_keys(known_with_tasks);
+  read(config);
+  if (!task.empty()) trainer.task = task;
+  if (std::find(tasks.begin(), tasks.end(), trainer.task) != tasks.end() &&
+      config.has(trainer.task)) {
+    const Config overrides = config.section(trainer.task);
+    known.erase(std::find(known.begin(), known.end(), "task"));
+    overrides.check_keys(known);  // a task's section cannot change the task
+    read(overrides);
+  }
   trainer.validate();
-  read_config(config.section("policy"), trainer.policy);
-  read_config(config.section("ppo"), trainer.ppo);
-  read_config(config.section("discriminator"), trainer.discriminator);
-  read_config(config.section("posterior"), trainer.posterior);
   return trainer;
 }
 

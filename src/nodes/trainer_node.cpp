@@ -123,9 +123,8 @@ class Training {
         }
         trainer = hairl::Trainer::resume(run.output, models_dir());
       } else {
-        hairl::TrainerConfig config =
-            hairl::read_trainer_config(hairl::Config::from_file(config_path_));
-        if (!run.task.empty()) config.task = run.task;
+        hairl::TrainerConfig config = hairl::read_trainer_config(
+            hairl::Config::from_file(config_path_), run.task);
         if (!run.algo.empty()) config.algo = run.algo;
         config.seed = static_cast<uint64_t>(run.seed);
         if (run.iterations > 0) config.iterations = run.iterations;

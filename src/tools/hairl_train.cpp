@@ -71,9 +71,9 @@ int main(int argc, char** argv) {
                   trainer->iteration());
     } else {
       if (args.size() < 2) return usage();
-      hairl::TrainerConfig config =
-          hairl::read_trainer_config(hairl::Config::from_file(args[0]));
+      // The task picks its section of the config, so flags are read first.
       std::vector<std::string> bags;
+      std::string algo, task, seed, iterations, demo_steps;
       for (size_t i = 2; i < args.size();) {
         const std::string& flag = args[i];
         if (flag == "--demos") {
@@ -85,15 +85,15 @@ int main(int argc, char** argv) {
         if (i + 1 >= args.size()) return usage();
         const std::string& value = args[i + 1];
         if (flag == "--algo") {
-          config.algo = value;
+          algo = value;
         } else if (flag == "--task") {
-          config.task = value;
+          task = value;
         } else if (flag == "--seed") {
-          config.seed = hairl::integer_argument(flag, value);
+          seed = value;
         } else if (flag == "--iterations") {
-          config.iterations = hairl::integer_argument(flag, value, 1);
+          iterations = value;
         } else if (flag == "--demo-steps") {
-          config.demo_steps = hairl::integer_argument(flag, value);
+          demo_steps = value;
         } else if (flag == "--models") {
           models = value;
         } else {
@@ -101,6 +101,17 @@ int main(int argc, char** argv) {
           return usage();
         }
         i += 2;
+      }
+      hairl::TrainerConfig config =
+          hairl::read_trainer_config(hairl::Config::from_file(args[0]), task);
+      if (!algo.empty()) config.algo = algo;
+      if (!seed.empty()) config.seed = hairl::integer_argument("--seed", seed);
+      if (!iterations.empty()) {
+        config.iterations =
+            hairl::integer_argument("--iterations", iterations, 1);
+      }
+      if (!demo_steps.empty()) {
+        config.demo_steps = hairl::integer_argument("--demo-steps", demo_steps);
       }
       if (bags.empty()) return usage();
       config.validate();

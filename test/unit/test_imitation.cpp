@@ -356,6 +356,47 @@ TEST(TrainerConfig, DefaultsAreTheShippedConfig) {
       trainer_config_to_yaml(read_trainer_config(Config::from_file(shipped))));
 }
 
+// A section named after a task overrides the settings for that task only,
+// whether the task comes from the file or from the caller.
+TEST(TrainerConfig, ATaskSectionOverridesForThatTaskOnly) {
+  const Config file = Config::from_string(
+      "task: hopper\nbc_lr: 0.01\nppo:\n  epochs: 4\n"
+      "walker2d:\n  bc_lr: 0.02\n  ppo:\n    epochs: 6\n");
+  const TrainerConfig hopper = read_trainer_config(file);
+  EXPECT_EQ(hopper.task, "hopper");
+  EXPECT_DOUBLE_EQ(hopper.bc_lr, 0.01);
+  EXPECT_EQ(hopper.ppo.epochs, 4);
+  const TrainerConfig walker = read_trainer_config(file, "walker2d");
+  EXPECT_EQ(walker.task, "walker2d");
+  EXPECT_DOUBLE_EQ(walker.bc_lr, 0.02);
+  EXPECT_EQ(walker.ppo.epochs, 6);
+  EXPECT_EQ(walker.bc_minibatch, hopper.bc_minibatch);
+  EXPECT_DOUBLE_EQ(
+      read_trainer_config(Config::from_string("task: walker2d\n"
+                                              "walker2d: {bc_lr: 0.03}\n"))
+          .bc_lr,
+      0.03);
+  const std::string shipped = HAIRL_MODEL_DIR "/../config/hairl.yaml";
+  EXPECT_FALSE(read_trainer_config(Config::from_file(shipped), "walker2d")
+                   .bc_pretrain_fits_std);
+  // Unknown keys in a section, and a section that would change the task,
+  // are refused by name.
+  const auto message = [](const std::string& yaml) {
+    try {
+      read_trainer_config(Config::from_string(yaml), "walker2d");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message("walker2d: {bc_lrr: 0.1}\n").find("bc_lrr"),
+            std::string::npos);
+  EXPECT_NE(message("walker2d: {task: hopper}\n").find("task"),
+            std::string::npos);
+  EXPECT_NE(message("walker: {bc_lr: 0.1}\n").find("walker"),
+            std::string::npos);
+}
+
 TEST(Trainer, RefusesDemosOfAnotherTask) {
   const Demonstrations walker = scripted_demos("walker2d", 1, 20);
   EXPECT_THROW(Trainer(tiny_config("hairl"), walker, HAIRL_MODEL_DIR,

@@ -166,8 +166,15 @@ struct TrainerConfig {
 };
 
 // Reads the top-level keys and the policy, ppo, discriminator and posterior
-// sections; unknown keys and bad values are refused, naming them.
-TrainerConfig read_trainer_config(const Config& config);
+// sections, then the section named after the task (`task`, or the file's
+// `task` when empty), whose settings override those for that task only:
+//
+//   walker2d:
+//     bc_pretrain_fits_std: false
+//
+// Unknown keys and bad values are refused, naming them.
+TrainerConfig read_trainer_config(const Config& config,
+                                  const std::string& task = "");
 std::string trainer_config_to_yaml(const TrainerConfig& config);
 
 struct TrainerProgress {
