@@ -215,17 +215,20 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
     demos.action_size = static_cast<int>(info.action_dim);
     r.repeats_dropped += bag.repeats;
 
-    // Stamped actions answer the observation with that stamp.
+    // A policy stamps its actions with the observation they answer. Its
+    // answer to a zero-stamped observation (simulated time 0, in bags
+    // recorded before the simulator's clock started one step in) is
+    // stamped zero too, so one nonzero stamp makes the whole bag stamped:
+    // each step's action is then the one with its stamp, never one that
+    // happened to be held when the next observation came in, since actions
+    // and observations travel on different connections.
     std::unordered_map<uint64_t, const Action*> by_stamp;
     by_stamp.reserve(bag.actions.size());
-    size_t stamped = 0;
+    bool stamped = false;
     for (const auto& a : bag.actions) {
-      if (!a.msg.header.stamp.isZero()) {
-        by_stamp[a.msg.header.stamp.toNSec()] = &a.msg;
-        ++stamped;
-      }
+      by_stamp[a.msg.header.stamp.toNSec()] = &a.msg;
+      stamped |= !a.msg.header.stamp.isZero();
     }
-    const bool all_stamped = stamped == bag.actions.size();
     // An unstamped controller's action for a step is the one it held when
     // the next observation was recorded.
     auto held_at = [&](const ros::Time& time) -> const Action* {
@@ -267,14 +270,12 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
                              std::to_string(demos.observation_size));
         }
         check_finite(step.msg.observation, at + ": the observation");
-        const auto found = step.msg.header.stamp.isZero()
-                               ? by_stamp.end()
-                               : by_stamp.find(step.msg.header.stamp.toNSec());
-        // A policy stamps every action: one without its match was lost, and
-        // an older action must not stand in for it.
-        const Action* action = found != by_stamp.end() ? found->second
-                               : all_stamped           ? nullptr
-                                                       : held_at(next.time);
+        // A stamped step without its action lost it; an older action must
+        // not stand in for it.
+        const auto found = by_stamp.find(step.msg.header.stamp.toNSec());
+        const Action* action = !stamped                  ? held_at(next.time)
+                               : found != by_stamp.end() ? found->second
+                                                         : nullptr;
         if (action == nullptr) break;  // counted and dropped below
         if (action->action.size() != static_cast<size_t>(demos.action_size)) {
           throw DemoBagError(at + ": action has " +

@@ -118,6 +118,28 @@ TEST_F(DemoBagTest, EpisodesAreRebuiltWhateverTheOrder) {
   EXPECT_TRUE(report.warnings.empty());
 }
 
+// A policy's answer to a zero-stamped first observation (bags recorded
+// before the simulator's clock started one step in) is its stamped answer,
+// and every action is the one stamped for its step even when it came in
+// after the next observation.
+TEST_F(DemoBagTest, ActionsAreMatchedByStampWhenTheyComeLate) {
+  std::vector<Entry> entries = episode(1, 5, 0.0);  // stamps from 0
+  for (Entry& e : entries) {
+    const bool is_action = std::lround(e.time * 1000) % 10 == 1;
+    e.time += is_action ? 1.015 : 1.0;  // actions after the next observation
+  }
+  write_bag("late_actions.bag", entries);
+  DemoLoadReport report;
+  const Demonstrations d =
+      load_demo_bags({path("late_actions.bag")}, "hopper", &report);
+  ASSERT_EQ(d.episodes.size(), 1u);
+  ASSERT_EQ(d.episodes[0].length(), 5);
+  for (int t = 0; t < 5; ++t) {
+    EXPECT_EQ(d.episodes[0].actions(t, 0), -(1000.0 + t)) << "step " << t;
+  }
+  EXPECT_TRUE(report.warnings.empty());
+}
+
 TEST_F(DemoBagTest, SeveralBagsCombineAndOptionLabelsAreKept) {
   write_bag("one.bag", episode(1, 4, 1.0, 2));
   write_bag("two.bag", join({episode(1, 3, 1.0, 0), episode(2, 6, 2.0, 1)}));
