@@ -51,21 +51,22 @@ int main(int argc, char** argv) {
     recording = std::make_unique<hairl::DemoRecording>(path, info, episodes);
     const auto hints = ros::TransportHints().tcpNoDelay();
     auto& r = *recording;
+    const auto report = [&r](bool finished_episode) {
+      if (!finished_episode) return;
+      ROS_INFO("demo_recorder: episode %llu recorded (%llu steps), %d so far",
+               static_cast<unsigned long long>(r.last_episode().id),
+               static_cast<unsigned long long>(r.last_episode().steps),
+               r.episodes());
+    };
     subs.push_back(nh.subscribe<hairl::Observation>(
         "observation", 1000,
-        [&r](const hairl::Observation::ConstPtr& m) {
-          const int before = r.episodes();
-          r.add(*m);
-          if (r.episodes() > before) {
-            ROS_INFO(
-                "demo_recorder: episode %llu recorded (%u steps), %d so far",
-                static_cast<unsigned long long>(m->episode), m->step,
-                r.episodes());
-          }
+        [&r, report](const hairl::Observation::ConstPtr& m) {
+          report(r.add(*m));
         },
         ros::VoidConstPtr(), hints));
     subs.push_back(nh.subscribe<hairl::Action>(
-        "action", 1000, [&r](const hairl::Action::ConstPtr& m) { r.add(*m); },
+        "action", 1000,
+        [&r, report](const hairl::Action::ConstPtr& m) { report(r.add(*m)); },
         ros::VoidConstPtr(), hints));
     subs.push_back(nh.subscribe<sensor_msgs::JointState>(
         "joint_states", 1000,

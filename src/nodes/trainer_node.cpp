@@ -401,7 +401,7 @@ class TrainerNode {
     subs_.push_back(nh_.subscribe<hairl::Action>(
         "action", 1000,
         [this](const hairl::Action::ConstPtr& m) {
-          if (recording_) recording_->add(*m);
+          if (recording_ && recording_->add(*m)) publish_progress(false, "");
         },
         ros::VoidConstPtr(), hints));
     res.success = true;
@@ -413,10 +413,7 @@ class TrainerNode {
   }
 
   void on_observation(const hairl::Observation::ConstPtr& msg) {
-    if (!recording_) return;
-    const int before = recording_->episodes();
-    recording_->add(*msg);
-    if (recording_->episodes() > before) publish_progress(false, "");
+    if (recording_ && recording_->add(*msg)) publish_progress(false, "");
   }
 
   void check(const ros::WallTimerEvent&) {

@@ -34,15 +34,15 @@ DemoRecording::DemoRecording(const std::string& bag, const DemoInfo& info,
   writer_.write(receive_time(), info);
 }
 
-void DemoRecording::add(const Observation& observation) {
-  if (done()) return;
+bool DemoRecording::add(const Observation& observation) {
+  if (done()) return false;
   writer_.write(receive_time(), observation);
   if (observation.step == 0) started_[observation.episode].clear();
   const auto episode = started_.find(observation.episode);
-  if (episode == started_.end()) return;
+  if (episode == started_.end()) return false;
   if (!observation.terminated && !observation.truncated) {
     episode->second.push_back(observation.header.stamp.toNSec());
-    return;
+    return false;
   }
   const std::vector<uint64_t> stamps = std::move(episode->second);
   started_.erase(episode);
@@ -51,8 +51,8 @@ void DemoRecording::add(const Observation& observation) {
   pending_.clear();
   pending_stamps_.clear();
   if (unstamped_actions_ || stamps.empty()) {
-    finish(observation.step);
-    return;
+    finish(observation.episode, observation.step);
+    return true;
   }
   // Actions travel on other connections than the observations, so some may
   // still be on their way: the episode counts once the last of them is in.
@@ -61,38 +61,40 @@ void DemoRecording::add(const Observation& observation) {
     if (action_stamps_.count(stamp) == 0) pending.missing.insert(stamp);
   }
   if (pending.missing.empty()) {
-    finish(observation.step);
-    return;
+    finish(observation.episode, observation.step);
+    return true;
   }
   for (const uint64_t stamp : pending.missing) {
     pending_stamps_[stamp] = observation.episode;
   }
   pending_[observation.episode] = std::move(pending);
+  return false;
 }
 
-void DemoRecording::finish(uint64_t steps) {
+void DemoRecording::finish(uint64_t episode, uint64_t steps) {
   ++finished_;
   steps_ += steps;
+  last_episode_ = {episode, steps};
 }
 
-void DemoRecording::add(const Action& action) {
-  if (done()) return;
+bool DemoRecording::add(const Action& action) {
+  if (done()) return false;
   writer_.write(receive_time(), action);
   if (action.header.stamp.isZero()) {
     unstamped_actions_ = true;
-    return;
+    return false;
   }
   const uint64_t stamp = action.header.stamp.toNSec();
   action_stamps_.insert(stamp);
   const auto owner = pending_stamps_.find(stamp);
-  if (owner == pending_stamps_.end()) return;
+  if (owner == pending_stamps_.end()) return false;
   const auto episode = pending_.find(owner->second);
   pending_stamps_.erase(owner);
   episode->second.missing.erase(stamp);
-  if (episode->second.missing.empty()) {
-    finish(episode->second.steps);
-    pending_.erase(episode);
-  }
+  if (!episode->second.missing.empty()) return false;
+  finish(episode->first, episode->second.steps);
+  pending_.erase(episode);
+  return true;
 }
 
 void DemoRecording::add(const sensor_msgs::JointState& joints) {

@@ -250,13 +250,16 @@ TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsActionsAreIn) {
   const std::vector<Action> late_middle = episode(1, {1}, -1);
   EXPECT_EQ(recording.skipped(), 1);  // episode 0, once episode 1 has ended
   EXPECT_EQ(recording.episodes(), 0);
-  recording.add(late_middle[0]);
+  EXPECT_TRUE(recording.add(late_middle[0]));  // completes episode 1
   EXPECT_EQ(recording.episodes(), 1);
+  EXPECT_EQ(recording.last_episode().id, 1u);
+  EXPECT_EQ(recording.last_episode().steps, 3u);
   const std::vector<Action> late_last = episode(2, {2}, -1);
   EXPECT_EQ(recording.episodes(), 1);
   EXPECT_FALSE(recording.done());
-  recording.add(late_last[0]);
+  EXPECT_TRUE(recording.add(late_last[0]));
   EXPECT_EQ(recording.episodes(), 2);
+  EXPECT_EQ(recording.last_episode().id, 2u);
   EXPECT_EQ(recording.skipped(), 1);
   EXPECT_EQ(recording.steps(), 6u);
   EXPECT_TRUE(recording.done());

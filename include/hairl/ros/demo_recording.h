@@ -28,9 +28,12 @@ class DemoRecording {
 
   // Each returns without writing once the wanted episodes are in. Bag times
   // are receive times, which keeps the order of actions and observations for
-  // controllers that do not stamp their actions.
-  void add(const Observation& observation);
-  void add(const Action& action);
+  // controllers that do not stamp their actions. The observation and action
+  // ones return true when the message completed a whole episode (an
+  // episode's last missing action can complete it after its end), which
+  // last_episode() then describes.
+  bool add(const Observation& observation);
+  bool add(const Action& action);
   void add(const sensor_msgs::JointState& joints);
   void add(const rosgraph_msgs::Clock& clock);
 
@@ -41,6 +44,10 @@ class DemoRecording {
   int skipped() const { return skipped_; }
   int wanted() const { return wanted_; }
   uint64_t steps() const { return steps_; }
+  struct Episode {
+    uint64_t id = 0, steps = 0;
+  };
+  const Episode& last_episode() const { return last_episode_; }
   const std::string& path() const { return writer_.path(); }
   // Closes the bag (renaming BAG.active to BAG).
   void close() { writer_.close(); }
@@ -51,7 +58,8 @@ class DemoRecording {
   int finished_ = 0;
   int skipped_ = 0;
   uint64_t steps_ = 0;
-  void finish(uint64_t steps);
+  Episode last_episode_;
+  void finish(uint64_t episode, uint64_t steps);
   // Episodes seen from their first step, with their observations' stamps:
   // an episode counts only if the policy's action for each of them came in
   // (one sent before this recorder's subscription was connected is lost).
