@@ -200,7 +200,8 @@ walker2d:
   # The warm start fits the means only. Fitted (the default above), seed 1
   # stood (returns ~1,040 at iteration 120, tau 0.1) while D told the
   # samples apart by log pi; means only, seed 1 ended at 5,097.0 (97.5 % of
-  # its demos) and seed 0 at 4,217.5 (81.1 %). On Hopper the means-only warm
+  # its demos), seed 0 at 4,217.5 (81.1 %) and seed 2 at 4,367.3 (83.8 %),
+  # against 3,798.5 for seed 0 fitted at tau 1. On Hopper the means-only warm
   # start ended seed 0 at 2,540 against the fitted 3,331, so it is not the
   # default.
   bc_pretrain_fits_std: false
