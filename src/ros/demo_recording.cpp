@@ -46,35 +46,31 @@ bool DemoRecording::add(const Observation& observation) {
   }
   const std::vector<uint64_t> stamps = std::move(episode->second);
   started_.erase(episode);
-  // Earlier episodes' actions would have come in by now: lost.
-  skipped_ += static_cast<int>(pending_.size());
-  pending_.clear();
-  pending_stamps_.clear();
+  // An earlier episode's actions would have come in by now: lost.
+  if (pending_) ++skipped_;
+  pending_.reset();
   if (unstamped_actions_ || stamps.empty()) {
-    finish(observation.episode, observation.step);
+    finish({observation.episode, observation.step});
     return true;
   }
   // Actions travel on other connections than the observations, so some may
   // still be on their way: the episode counts once the last of them is in.
-  PendingEpisode pending{{}, observation.step};
+  PendingEpisode pending{{observation.episode, observation.step}, {}};
   for (const uint64_t stamp : stamps) {
     if (action_stamps_.count(stamp) == 0) pending.missing.insert(stamp);
   }
   if (pending.missing.empty()) {
-    finish(observation.episode, observation.step);
+    finish(pending.episode);
     return true;
   }
-  for (const uint64_t stamp : pending.missing) {
-    pending_stamps_[stamp] = observation.episode;
-  }
-  pending_[observation.episode] = std::move(pending);
+  pending_ = std::move(pending);
   return false;
 }
 
-void DemoRecording::finish(uint64_t episode, uint64_t steps) {
+void DemoRecording::finish(const Episode& episode) {
   ++finished_;
-  steps_ += steps;
-  last_episode_ = {episode, steps};
+  steps_ += episode.steps;
+  last_episode_ = episode;
 }
 
 bool DemoRecording::add(const Action& action) {
@@ -86,14 +82,12 @@ bool DemoRecording::add(const Action& action) {
   }
   const uint64_t stamp = action.header.stamp.toNSec();
   action_stamps_.insert(stamp);
-  const auto owner = pending_stamps_.find(stamp);
-  if (owner == pending_stamps_.end()) return false;
-  const auto episode = pending_.find(owner->second);
-  pending_stamps_.erase(owner);
-  episode->second.missing.erase(stamp);
-  if (!episode->second.missing.empty()) return false;
-  finish(episode->first, episode->second.steps);
-  pending_.erase(episode);
+  if (!pending_ || pending_->missing.erase(stamp) == 0 ||
+      !pending_->missing.empty()) {
+    return false;
+  }
+  finish(pending_->episode);
+  pending_.reset();
   return true;
 }
 

@@ -7,9 +7,9 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
-#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -59,21 +59,20 @@ class DemoRecording {
   int skipped_ = 0;
   uint64_t steps_ = 0;
   Episode last_episode_;
-  void finish(uint64_t episode, uint64_t steps);
+  void finish(const Episode& episode);
   // Episodes seen from their first step, with their observations' stamps:
   // an episode counts only if the policy's action for each of them came in
   // (one sent before this recorder's subscription was connected is lost).
   std::map<uint64_t, std::vector<uint64_t>> started_;
-  // Ended episodes with actions still to come (they travel on other
-  // connections than the observations): episode id -> the stamps they
-  // answer and the episode's steps. The reader keeps only episodes with
-  // every action, so they count when the last comes in.
+  // The ended episode with actions still to come (they travel on other
+  // connections than the observations): the stamps they answer. The reader
+  // keeps only episodes with every action, so it counts when the last comes
+  // in; once the next episode ends they are lost.
   struct PendingEpisode {
+    Episode episode;
     std::unordered_set<uint64_t> missing;
-    uint64_t steps;
   };
-  std::map<uint64_t, PendingEpisode> pending_;
-  std::unordered_map<uint64_t, uint64_t> pending_stamps_;  // -> episode id
+  std::optional<PendingEpisode> pending_;
   std::unordered_set<uint64_t> action_stamps_;
   bool unstamped_actions_ = false;  // a controller that cannot be checked so
 };
