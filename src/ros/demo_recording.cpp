@@ -2,6 +2,7 @@
 
 #include <ros/time.h>
 
+#include <algorithm>
 #include <utility>
 
 namespace hairl {
@@ -57,14 +58,26 @@ bool DemoRecording::add(const Observation& observation) {
   // still be on their way: the episode counts once the last of them is in.
   PendingEpisode pending{{observation.episode, observation.step}, {}};
   for (const uint64_t stamp : stamps) {
-    if (action_stamps_.count(stamp) == 0) pending.missing.insert(stamp);
+    if (action_stamps_.erase(stamp) == 0) pending.missing.insert(stamp);
   }
+  forget_actions_before(stamps.front());
   if (pending.missing.empty()) {
     finish(pending.episode);
     return true;
   }
   pending_ = std::move(pending);
   return false;
+}
+
+void DemoRecording::forget_actions_before(uint64_t stamp) {
+  // Actions answering no episode seen from its start (the one under way when
+  // recording began, or one left unfinished) are never looked up.
+  for (const auto& episode : started_) {
+    if (!episode.second.empty())
+      stamp = std::min(stamp, episode.second.front());
+  }
+  action_stamps_.erase(action_stamps_.begin(),
+                       action_stamps_.lower_bound(stamp));
 }
 
 void DemoRecording::finish(const Episode& episode) {
@@ -81,11 +94,11 @@ bool DemoRecording::add(const Action& action) {
     return false;
   }
   const uint64_t stamp = action.header.stamp.toNSec();
-  action_stamps_.insert(stamp);
-  if (!pending_ || pending_->missing.erase(stamp) == 0 ||
-      !pending_->missing.empty()) {
+  if (!pending_ || pending_->missing.erase(stamp) == 0) {
+    action_stamps_.insert(stamp);
     return false;
   }
+  if (!pending_->missing.empty()) return false;
   finish(pending_->episode);
   pending_.reset();
   return true;

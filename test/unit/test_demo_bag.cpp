@@ -273,6 +273,36 @@ TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsActionsAreIn) {
   EXPECT_EQ(report.unanswered_dropped, 1);  // episode 0
 }
 
+// A recorder left running for hours keeps only the actions of the episodes
+// under way, including those answering an episode it joined part-way.
+TEST_F(DemoBagTest, ARecordingHoldsOnlyTheActionsOfEpisodesUnderWay) {
+  DemoRecording recording(path("long.bag"), info(), 0);
+  const auto step = [&](uint64_t id, int t, bool end, bool answer) {
+    Observation o;
+    o.header.stamp = ros::Time(1.0 + id + t * 0.01);
+    o.episode = id;
+    o.step = t;
+    o.observation.assign(kObs, t);
+    o.terminated = end;
+    recording.add(o);
+    if (!answer) return;
+    Action a;
+    a.header.stamp = o.header.stamp;
+    a.action.assign(kAct, 0.0);
+    recording.add(a);
+  };
+  for (int t = 5; t < 10; ++t) step(0, t, false, true);  // joined part-way
+  EXPECT_EQ(recording.held_actions(), 5u);
+  for (uint64_t id = 1; id <= 20; ++id) {
+    for (int t = 0; t < 10; ++t) step(id, t, false, true);
+    EXPECT_EQ(recording.held_actions(), id == 1 ? 15u : 10u);
+    step(id, 10, true, false);
+    EXPECT_EQ(recording.held_actions(), 0u);
+  }
+  EXPECT_EQ(recording.episodes(), 20);
+  recording.close();
+}
+
 TEST_F(DemoBagTest, BadBagsAreRefusedNamingFileAndProblem) {
   EXPECT_NE(load_error({path("missing.bag")}).find("cannot read bag"),
             std::string::npos);

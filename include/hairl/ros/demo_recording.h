@@ -44,6 +44,8 @@ class DemoRecording {
   int skipped() const { return skipped_; }
   int wanted() const { return wanted_; }
   uint64_t steps() const { return steps_; }
+  // Actions held until the episode they answer ends (a few episodes' worth).
+  size_t held_actions() const { return action_stamps_.size(); }
   struct Episode {
     uint64_t id = 0, steps = 0;
   };
@@ -73,7 +75,11 @@ class DemoRecording {
     std::unordered_set<uint64_t> missing;
   };
   std::optional<PendingEpisode> pending_;
-  std::unordered_set<uint64_t> action_stamps_;
+  // Stamps of the actions not yet matched to an ended episode; an episode's
+  // end takes its own and those before it, so the set stays a few episodes
+  // long however long the recording.
+  std::set<uint64_t> action_stamps_;
+  void forget_actions_before(uint64_t stamp);
   bool unstamped_actions_ = false;  // a controller that cannot be checked so
 };
 
