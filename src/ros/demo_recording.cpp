@@ -73,8 +73,9 @@ void DemoRecording::forget_actions_before(uint64_t stamp) {
   // Actions answering no episode seen from its start (the one under way when
   // recording began, or one left unfinished) are never looked up.
   for (const auto& episode : started_) {
-    if (!episode.second.empty())
+    if (!episode.second.empty()) {
       stamp = std::min(stamp, episode.second.front());
+    }
   }
   action_stamps_.erase(action_stamps_.begin(),
                        action_stamps_.lower_bound(stamp));
