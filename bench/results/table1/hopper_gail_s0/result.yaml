@@ -1,0 +1,15 @@
+task: hopper
+algo: gail
+seed: 0
+iterations: 2000
+env_steps: 8192000
+seconds: 1583.677872
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3547.226064
+final_episodes: 20
+final_mean: 3457.926217
+final_std: 26.89626608
+final_min: 3414.016292
+final_max: 3507.911256
+policy: /work/main/bench/results/table1/hopper_gail_s0/policy.pt
