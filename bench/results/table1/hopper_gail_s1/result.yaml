@@ -1,0 +1,15 @@
+task: hopper
+algo: gail
+seed: 1
+iterations: 2000
+env_steps: 8192000
+seconds: 1653.015828
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3539.30163
+final_episodes: 20
+final_mean: 3532.916787
+final_std: 3.836522142
+final_min: 3525.113044
+final_max: 3539.016384
+policy: /work/main/bench/results/table1/hopper_gail_s1/policy.pt
