@@ -1,0 +1,15 @@
+task: hopper
+algo: gail
+seed: 2
+iterations: 2000
+env_steps: 8192000
+seconds: 1737.009881
+demo_steps: 1000
+demo_return: 3591.253876
+best_eval_return: 3485.079849
+final_episodes: 20
+final_mean: 3362.831981
+final_std: 5.653618339
+final_min: 3352.647633
+final_max: 3372.303229
+policy: /work/main/bench/results/table1/hopper_gail_s2/policy.pt
