@@ -85,11 +85,15 @@ std::vector<std::string> algorithm_names() {
 }
 
 void TrainerConfig::validate() const {
-  algorithm(algo);  // throws for an unknown name
-  make_task(task);  // throws for an unknown task
+  const Algorithm a = algorithm(algo);  // throws for an unknown name
+  make_task(task);                      // throws for an unknown task
   require(iterations >= 1, "iterations must be positive");
   require(e_step == "viterbi" || e_step == "posterior",
           "e_step is '" + e_step + "'; expected 'viterbi' or 'posterior'");
+  // The posterior learns from the policy's rollouts, and BC collects none.
+  require(a.imitation != "bc" || e_step == "viterbi",
+          "e_step 'posterior' needs rollouts to train the posterior on; " +
+              algo + " collects none: use e_step 'viterbi'");
   require(
       airl_reward == "logit" || airl_reward == "d" || airl_reward == "softplus",
       "airl_reward is '" + airl_reward +
@@ -135,6 +139,10 @@ void TrainerConfig::validate() const {
               checkpoint_every >= 1 && threads >= 1,
           "eval_every, eval_episodes, final_episodes, checkpoint_every and "
           "threads must be positive");
+  require(eval_episodes <= kMaxEvaluationEpisodes &&
+              final_episodes <= kMaxEvaluationEpisodes,
+          "eval_episodes and final_episodes must be at most " +
+              std::to_string(kMaxEvaluationEpisodes));
 }
 
 TrainerConfig read_trainer_config(const Config& config,
@@ -210,6 +218,12 @@ struct Trainer::State {
   Discriminator discriminator{nullptr};
   std::unique_ptr<torch::optim::Adam> discriminator_optimizer;
   Posterior posterior{nullptr};
+  // Every draw of the run after build() (rollouts, shuffles, the posterior
+  // E-step): a generator of its own, so that other users of LibTorch's
+  // default one in the process (trainer_node's ~evaluate building a policy)
+  // leave the run unchanged. build() starts it where the default generator,
+  // seeded by the run's seed, stands after the networks' initialisation.
+  at::Generator generator;
   std::unique_ptr<torch::optim::Adam> posterior_optimizer;
   std::unique_ptr<torch::optim::Adam> bc_optimizer;
   std::unique_ptr<CsvLog> log;
@@ -262,6 +276,10 @@ struct Trainer::State {
                          const std::string& e_step, bool fit_std,
                          TrainerProgress& p);
   void save_state() const;
+  // Throws std::runtime_error naming the network an update left with a
+  // non-finite parameter, before anything of it is saved: state.pt keeps
+  // the last good checkpoint.
+  void check_finite() const;
   void load_state(torch::serialize::InputArchive& archive);
 };
 
@@ -306,6 +324,7 @@ void Trainer::State::build() {
         posterior->parameters(),
         torch::optim::AdamOptions(config.posterior_lr));
   }
+  generator = at::detail::getDefaultCPUGenerator().clone();
 }
 
 Trainer::Trainer(std::unique_ptr<State> state) : s_(std::move(state)) {}
@@ -329,6 +348,13 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
     throw std::invalid_argument(
         "no demonstrations: at least one episode is "
         "needed");
+  }
+  for (const DemoEpisode& e : demos.episodes) {
+    if (e.length() == 0) {
+      throw std::invalid_argument("demonstration episode '" + e.source +
+                                  "' has no step; every episode needs at "
+                                  "least one (observation, action) pair");
+    }
   }
   if (demos.task != config.task ||
       demos.observation_size != s.collector->observation_size() ||
@@ -548,7 +574,7 @@ torch::Tensor Trainer::State::demo_options(const torch::Tensor& normalized,
   } else if (e_step == "viterbi") {
     labels = viterbi_options(*policy, normalized, demo_actions, demo_segments);
   } else {
-    labels = posterior->sample(normalized, demo_segments);
+    labels = posterior->sample(normalized, demo_segments, generator);
   }
   p.time_e_step += since(start);
   return labels;
@@ -624,8 +650,9 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
     loss_sum = 0;  // the last epoch's mean is reported
     batches = 0;
     const torch::Tensor policy_order =
-        torch::randperm(policy_rows, torch::kLong);
-    torch::Tensor demo_order = torch::randperm(demo_rows, torch::kLong);
+        torch::randperm(policy_rows, generator, torch::kLong);
+    torch::Tensor demo_order =
+        torch::randperm(demo_rows, generator, torch::kLong);
     int64_t demo_next = 0;
     for (int64_t start = 0; start < policy_rows; start += batch) {
       const int64_t size = std::min(batch, policy_rows - start);
@@ -634,7 +661,7 @@ void Trainer::State::train_discriminator(const Rollout& rollout,
       std::vector<torch::Tensor> parts;
       for (int64_t need = size; need > 0;) {
         if (demo_next == demo_rows) {
-          demo_order = torch::randperm(demo_rows, torch::kLong);
+          demo_order = torch::randperm(demo_rows, generator, torch::kLong);
           demo_next = 0;
         }
         const int64_t take = std::min(need, demo_rows - demo_next);
@@ -781,7 +808,7 @@ void Trainer::State::behaviour_cloning(int epochs,
   double loss_sum = 0;
   int batches = 0;
   for (int epoch = 0; epoch < epochs; ++epoch) {
-    const torch::Tensor order = torch::randperm(rows, torch::kLong);
+    const torch::Tensor order = torch::randperm(rows, generator, torch::kLong);
     for (int64_t first = 0; first < rows; first += config.bc_minibatch) {
       const torch::Tensor idx = order.narrow(
           0, first, std::min<int64_t>(config.bc_minibatch, rows - first));
@@ -831,9 +858,9 @@ TrainerProgress Trainer::iterate() {
         true, p);
   } else {
     auto phase = Clock::now();
-    const Rollout rollout =
-        s.collector->collect(*s.policy, ppo.steps, ppo.normalize_observations,
-                             ppo.clip_actions, s.config.argmax_option_envs);
+    const Rollout rollout = s.collector->collect(
+        *s.policy, ppo.steps, ppo.normalize_observations, ppo.clip_actions,
+        s.config.argmax_option_envs, s.generator);
     p.time_rollout = since(phase);
     s.env_steps += static_cast<uint64_t>(rollout.steps) * rollout.envs;
     if (!rollout.episode_returns.empty()) {
@@ -866,7 +893,7 @@ TrainerProgress Trainer::iterate() {
           rewards, rollout.terminated.logical_or(rollout.truncated),
           rollout.steps);
     }
-    p.ppo = s.ppo->update(rollout, rewards, progress);
+    p.ppo = s.ppo->update(rollout, rewards, progress, s.generator);
     p.time_ppo = since(phase);
     if (s.config.bc_interleave_epochs > 0) {
       // Means only: AIRL's -log pi reward sets the std.
@@ -874,6 +901,7 @@ TrainerProgress Trainer::iterate() {
                           s.config.e_step, false, p);
     }
   }
+  s.check_finite();
   ++s.iteration;
   p.iteration = s.iteration;
   p.env_steps = s.env_steps;
@@ -921,6 +949,24 @@ void Trainer::checkpoint() {
                       s.demo_return, &error);
 }
 
+void Trainer::State::check_finite() const {
+  const auto check = [this](const char* network,
+                            const std::vector<torch::Tensor>& parameters) {
+    for (const torch::Tensor& t : parameters) {
+      if (!torch::isfinite(t).all().item<bool>()) {
+        throw std::runtime_error(
+            "iteration " + std::to_string(iteration + 1) + " left the " +
+            network +
+            " with non-finite parameters (training diverged); state.pt keeps "
+            "the last checkpoint, from before it");
+      }
+    }
+  };
+  check("policy", policy->parameters());
+  if (discriminator) check("discriminator", discriminator->parameters());
+  if (posterior) check("posterior", posterior->parameters());
+}
+
 void Trainer::State::save_state() const {
   torch::serialize::OutputArchive archive;
   archive.write("config", c10::IValue(trainer_config_to_yaml(config)));
@@ -930,7 +976,7 @@ void Trainer::State::save_state() const {
   double figures[] = {seconds, best_return, demo_return};
   archive.write("figures",
                 torch::from_blob(figures, {3}, torch::kDouble).clone());
-  archive.write("torch_rng", at::detail::getDefaultCPUGenerator().get_state());
+  archive.write("torch_rng", generator.get_state());
   torch::serialize::OutputArchive nets;
   policy->save(nets);
   archive.write("policy", nets);
@@ -1032,7 +1078,6 @@ void Trainer::State::load_state(torch::serialize::InputArchive& archive) {
     demo_segments.starts.push_back(starts[i].item<int64_t>());
     demo_segments.lengths.push_back(lengths[i].item<int64_t>());
   }
-  at::Generator generator = at::detail::getDefaultCPUGenerator();
   generator.set_state(rng);
 }
 

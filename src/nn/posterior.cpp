@@ -81,7 +81,8 @@ torch::Tensor PosteriorImpl::log_probs(const torch::Tensor& normalized,
 }
 
 torch::Tensor PosteriorImpl::sample(const torch::Tensor& normalized,
-                                    const Segments& segments) {
+                                    const Segments& segments,
+                                    c10::optional<at::Generator> generator) {
   torch::NoGradGuard no_grad;
   const int64_t count = segments.count();
   torch::Tensor options = torch::zeros({normalized.size(0)}, torch::kLong);
@@ -100,7 +101,8 @@ torch::Tensor PosteriorImpl::sample(const torch::Tensor& normalized,
     auto [out, next] = gru_->forward(inputs(obs, prev).unsqueeze(0), hidden);
     hidden = next;
     const torch::Tensor probs = torch::softmax(head_->forward(out[0]), -1);
-    const torch::Tensor drawn = torch::multinomial(probs, 1).squeeze(-1);
+    const torch::Tensor drawn =
+        torch::multinomial(probs, 1, false, generator).squeeze(-1);
     const int64_t* d = drawn.data_ptr<int64_t>();
     int64_t* o = options.data_ptr<int64_t>();
     for (int64_t s = 0; s < count; ++s) {

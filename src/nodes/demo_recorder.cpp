@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "hairl/ros/demo_recording.h"
+#include "hairl/ros/params.h"
 
 namespace {
 
@@ -44,10 +45,10 @@ int main(int argc, char** argv) {
       throw std::invalid_argument(
           "~bag is not set; expected the bag path to write");
     }
-    const int episodes = pnh.param("episodes", 0);
+    const int episodes = hairl::param(pnh, "episodes", 0);
     const hairl::DemoInfo info =
-        sim_info(pnh.param<std::string>("sim", "/sim_node"),
-                 pnh.param<std::string>("source", ""));
+        sim_info(hairl::param<std::string>(pnh, "sim", "/sim_node"),
+                 hairl::param<std::string>(pnh, "source", ""));
     recording = std::make_unique<hairl::DemoRecording>(path, info, episodes);
     const auto hints = ros::TransportHints().tcpNoDelay();
     auto& r = *recording;

@@ -16,6 +16,7 @@
 
 #include "hairl/nn/threads.h"
 #include "hairl/rl/policy_runner.h"
+#include "hairl/ros/params.h"
 
 namespace {
 
@@ -27,20 +28,17 @@ class PolicyNode {
       throw std::invalid_argument(
           "~checkpoint is not set; expected the path of a policy checkpoint");
     }
-    int seed = 0;
-    pnh.param("seed", seed, 0);
+    const int seed = hairl::param(pnh, "seed", 0);
     if (seed < 0) {
       throw std::invalid_argument("~seed is " + std::to_string(seed) +
                                   "; expected a non-negative integer");
     }
     seed_ = static_cast<uint64_t>(seed);
-    pnh.param<std::string>("task", expected_task_, "");
+    expected_task_ = hairl::param<std::string>(pnh, "task", "");
     runner_ = load(path);
-    bool deterministic = true;
-    pnh.param("deterministic", deterministic, true);
+    const bool deterministic = hairl::param(pnh, "deterministic", true);
     runner_->set_deterministic(deterministic);
-    int locked = -1;
-    pnh.param("locked_option", locked, -1);
+    const int locked = hairl::param(pnh, "locked_option", -1);
     runner_->lock_option(locked);  // throws for an option out of range
 
     action_pub_ = nh.advertise<hairl::Action>("action", 10);
@@ -205,8 +203,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
   std::unique_ptr<PolicyNode> node;
   try {
-    int threads = 1;
-    pnh.param("threads", threads, 1);
+    const int threads = hairl::param(pnh, "threads", 1);
     if (threads < 1) {
       throw std::invalid_argument("~threads is " + std::to_string(threads) +
                                   "; expected at least 1");

@@ -26,6 +26,7 @@
 #include <mutex>
 #include <thread>
 
+#include "hairl/ros/params.h"
 #include "hairl/sim/env.h"
 #include "hairl/sim/model.h"
 #include "hairl/sim/task.h"
@@ -52,12 +53,11 @@ struct Settings {
 // Reads ~parameters; throws std::invalid_argument naming a bad value.
 Settings read_settings(const ros::NodeHandle& pnh) {
   Settings s;
-  pnh.param<std::string>("task", s.task, "hopper");
-  pnh.param<std::string>("model", s.model_path, "");
-  pnh.param("contact_forces", s.contact_forces, false);
-  pnh.param("seed", s.seed, 0);
-  std::string mode;
-  pnh.param<std::string>("mode", mode, "lockstep");
+  s.task = hairl::param<std::string>(pnh, "task", "hopper");
+  s.model_path = hairl::param<std::string>(pnh, "model", "");
+  s.contact_forces = hairl::param(pnh, "contact_forces", false);
+  s.seed = hairl::param(pnh, "seed", 0);
+  const std::string mode = hairl::param<std::string>(pnh, "mode", "lockstep");
   if (mode == "lockstep") {
     s.mode = Mode::kLockstep;
   } else if (mode == "realtime") {
@@ -66,13 +66,13 @@ Settings read_settings(const ros::NodeHandle& pnh) {
     throw std::invalid_argument("~mode is '" + mode +
                                 "'; expected 'lockstep' or 'realtime'");
   }
-  pnh.param("real_time_factor", s.real_time_factor, 1.0);
+  s.real_time_factor = hairl::param(pnh, "real_time_factor", 1.0);
   if (!(s.real_time_factor >= 0.0) || std::isinf(s.real_time_factor)) {
     throw std::invalid_argument(
         "~real_time_factor is " + std::to_string(s.real_time_factor) +
         "; expected a finite value >= 0 (0 runs as fast as possible)");
   }
-  pnh.param("publish_rate", s.publish_rate, 0.0);
+  s.publish_rate = hairl::param(pnh, "publish_rate", 0.0);
   if (!(s.publish_rate >= 0.0)) {
     throw std::invalid_argument("~publish_rate is " +
                                 std::to_string(s.publish_rate) +
@@ -82,16 +82,16 @@ Settings read_settings(const ros::NodeHandle& pnh) {
     throw std::invalid_argument("~seed is " + std::to_string(s.seed) +
                                 "; expected a non-negative integer");
   }
-  pnh.param("auto_reset", s.auto_reset, true);
-  pnh.param("resend_timeout", s.resend_timeout, 0.5);
+  s.auto_reset = hairl::param(pnh, "auto_reset", true);
+  s.resend_timeout = hairl::param(pnh, "resend_timeout", 0.5);
   if (!(s.resend_timeout >= 0.0)) {
     throw std::invalid_argument("~resend_timeout is " +
                                 std::to_string(s.resend_timeout) +
                                 "; expected >= 0 seconds (0 never resends)");
   }
-  pnh.param("publish_tf", s.publish_tf, true);
-  pnh.param<std::string>("world_frame", s.world_frame, "world");
-  pnh.param<std::string>("frame_prefix", s.frame_prefix, "");
+  s.publish_tf = hairl::param(pnh, "publish_tf", true);
+  s.world_frame = hairl::param<std::string>(pnh, "world_frame", "world");
+  s.frame_prefix = hairl::param<std::string>(pnh, "frame_prefix", "");
   return s;
 }
 
@@ -110,7 +110,7 @@ class SimNode {
     poses_ = std::make_unique<hairl::PoseReader>(model);
     joints_ = hairl::scalar_joints(*model);
     step_ns_ = static_cast<uint64_t>(std::llround(env_->dt() * 1e9));
-    publish_clock_ = nh.param("/use_sim_time", false);
+    publish_clock_ = hairl::param(nh, "/use_sim_time", false);
 
     observation_pub_ = nh.advertise<hairl::Observation>("observation", 10,
                                                         /*latch=*/true);

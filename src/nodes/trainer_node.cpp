@@ -24,6 +24,7 @@
 #include "hairl/il/trainer.h"
 #include "hairl/ros/demo_bag.h"
 #include "hairl/ros/demo_recording.h"
+#include "hairl/ros/params.h"
 
 namespace {
 
@@ -40,25 +41,36 @@ struct RunRequest {
 
 class Training {
  public:
+  // Throws std::invalid_argument naming a bad parameter.
   Training(ros::NodeHandle& pnh) : pnh_(pnh) {
-    pnh.param<std::string>(
-        "config", config_path_,
-        ros::package::getPath("hairl") + "/config/hairl.yaml");
-    pnh.param<std::string>("task", defaults_.task, "");
-    pnh.param<std::string>("algo", defaults_.algo, "");
-    int seed = 0;
-    pnh.param("seed", seed, 0);
-    defaults_.seed = seed;
-    pnh.param("iterations", defaults_.iterations, 0);
-    if (!pnh.getParam("demos", defaults_.demos)) {
-      std::string one;
-      if (pnh.getParam("demos", one) && !one.empty()) {
-        defaults_.demos = split(one);
-      }
+    config_path_ = hairl::param<std::string>(
+        pnh, "config", ros::package::getPath("hairl") + "/config/hairl.yaml");
+    defaults_.task = hairl::param<std::string>(pnh, "task", "");
+    defaults_.algo = hairl::param<std::string>(pnh, "algo", "");
+    defaults_.seed = hairl::param(pnh, "seed", 0);
+    if (defaults_.seed < 0) {
+      throw std::invalid_argument("~seed is " + std::to_string(defaults_.seed) +
+                                  "; expected a non-negative integer");
     }
-    pnh.param<std::string>("output_root", output_root_, "hairl_runs");
-    pnh.param("eval_episodes", eval_episodes_, 0);
-    pnh.param("exit_when_done", exit_when_done_, false);
+    defaults_.iterations = hairl::param(pnh, "iterations", 0);
+    if (defaults_.iterations < 0) {
+      throw std::invalid_argument(
+          "~iterations is " + std::to_string(defaults_.iterations) +
+          "; expected a positive integer (0: the config's)");
+    }
+    // A list of bags, or one string of them separated by spaces.
+    if (pnh.hasParam("demos") && !pnh.getParam("demos", defaults_.demos)) {
+      defaults_.demos = split(hairl::param<std::string>(pnh, "demos", ""));
+    }
+    output_root_ = hairl::param<std::string>(pnh, "output_root", "hairl_runs");
+    eval_episodes_ = hairl::param(pnh, "eval_episodes", 0);
+    if (eval_episodes_ < 0 || eval_episodes_ > hairl::kMaxEvaluationEpisodes) {
+      throw std::invalid_argument(
+          "~eval_episodes is " + std::to_string(eval_episodes_) +
+          "; expected 1 to " + std::to_string(hairl::kMaxEvaluationEpisodes) +
+          " (0: the config's final_episodes)");
+    }
+    exit_when_done_ = hairl::param(pnh, "exit_when_done", false);
     progress_pub_ = pnh.advertise<hairl::TrainProgress>("progress", 100);
     train_srv_ = pnh.advertiseService("train", &Training::on_train, this);
     stop_srv_ = pnh.advertiseService("stop", &Training::on_stop, this);
@@ -73,13 +85,10 @@ class Training {
 
   // ~autostart / ~resume: a run from the parameters alone.
   void autostart() {
-    bool autostart = false;
-    std::string resume;
-    pnh_.param("autostart", autostart, false);
-    pnh_.param<std::string>("resume", resume, "");
+    const bool autostart = hairl::param(pnh_, "autostart", false);
+    const std::string resume = hairl::param<std::string>(pnh_, "resume", "");
     if (!autostart && resume.empty()) return;
-    std::string output;
-    pnh_.param<std::string>("output", output, "");
+    const std::string output = hairl::param<std::string>(pnh_, "output", "");
     hairl::Train srv;
     srv.request.seed = -1;
     srv.request.output = resume.empty() ? output : resume;
@@ -101,6 +110,13 @@ class Training {
 
   bool on_train(hairl::Train::Request& req, hairl::Train::Response& res) {
     res.success = false;
+    if (req.seed < -1 || req.iterations < 0) {
+      res.message = "seed is " + std::to_string(req.seed) + " and iterations " +
+                    std::to_string(req.iterations) +
+                    "; expected a seed >= 0 (-1: ~seed) and iterations > 0 "
+                    "(0: ~iterations)";
+      return true;
+    }
     if (running_) {
       res.message = "a run is going (" + run_id_ +
                     "); wait for it to finish or call ~stop first";
@@ -305,8 +321,7 @@ class Training {
       res.message = "no checkpoint given and no run yet to take policy.pt from";
       return true;
     }
-    const int episodes =
-        req.episodes == 0 ? 10 : static_cast<int>(req.episodes);
+    const int64_t episodes = req.episodes == 0 ? 10 : req.episodes;
     const uint64_t seed =
         static_cast<uint64_t>(req.seed >= 0 ? req.seed : defaults_.seed);
     const hairl::ActMode mode = !req.deterministic ? hairl::ActMode::kSampled
@@ -331,9 +346,10 @@ class Training {
       res.success = true;
       char text[256];
       std::snprintf(text, sizeof(text),
-                    "%d %s episodes of %s: %.1f +- %.1f (min %.1f, max %.1f)",
-                    episodes, hairl::act_mode_name(mode), path.c_str(),
-                    res.mean, res.std, res.min, res.max);
+                    "%lld %s episodes of %s: %.1f +- %.1f (min %.1f, max %.1f)",
+                    static_cast<long long>(episodes),
+                    hairl::act_mode_name(mode), path.c_str(), res.mean, res.std,
+                    res.min, res.max);
       res.message = text;
       if (!req.bag.empty()) res.message += "; episodes in " + req.bag;
     } catch (const std::exception& e) {
@@ -357,7 +373,7 @@ class Training {
 class TrainerNode {
  public:
   TrainerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh) {
-    pnh.param<std::string>("sim", sim_, "/sim_node");
+    sim_ = hairl::param<std::string>(pnh, "sim", "/sim_node");
     progress_pub_ = pnh.advertise<hairl::RecordProgress>("record_progress", 10);
     record_srv_ = pnh.advertiseService("record_demos",
                                        &TrainerNode::on_record_demos, this);
@@ -459,9 +475,16 @@ class TrainerNode {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "trainer_node");
   ros::NodeHandle nh, pnh("~");
-  TrainerNode node(nh, pnh);
-  Training training(pnh);
-  training.autostart();
+  std::unique_ptr<TrainerNode> node;
+  std::unique_ptr<Training> training;
+  try {
+    node = std::make_unique<TrainerNode>(nh, pnh);
+    training = std::make_unique<Training>(pnh);
+    training->autostart();
+  } catch (const std::exception& e) {
+    ROS_FATAL("trainer_node cannot start: %s", e.what());
+    return 1;
+  }
   ros::spin();
   return 0;
 }

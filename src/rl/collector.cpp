@@ -55,16 +55,17 @@ torch::Tensor high_level_value(PolicyImpl& policy,
 // The first `argmax_rows` rows act by ActMode::kArgmaxOptions, the rest by
 // kSampled.
 PolicyAction act_split(PolicyImpl& policy, const torch::Tensor& normalized,
-                       const torch::Tensor& prev_option, int argmax_rows) {
+                       const torch::Tensor& prev_option, int argmax_rows,
+                       c10::optional<at::Generator> generator) {
   const int64_t rows = normalized.size(0);
-  const PolicyAction head =
-      act(policy, normalized.narrow(0, 0, argmax_rows),
-          prev_option.narrow(0, 0, argmax_rows), ActMode::kArgmaxOptions);
+  const PolicyAction head = act(policy, normalized.narrow(0, 0, argmax_rows),
+                                prev_option.narrow(0, 0, argmax_rows),
+                                ActMode::kArgmaxOptions, -1, generator);
   if (argmax_rows == rows) return head;
   const PolicyAction tail =
       act(policy, normalized.narrow(0, argmax_rows, rows - argmax_rows),
           prev_option.narrow(0, argmax_rows, rows - argmax_rows),
-          ActMode::kSampled);
+          ActMode::kSampled, -1, generator);
   PolicyAction both;
   both.option = torch::cat({head.option, tail.option});
   both.action = torch::cat({head.action, tail.action});
@@ -100,7 +101,8 @@ Collector::Collector(ModelPtr model, std::shared_ptr<const Task> task, int envs,
 
 Rollout Collector::collect(PolicyImpl& policy, int steps,
                            bool update_normalizer, bool clip_actions,
-                           int argmax_option_envs) {
+                           int argmax_option_envs,
+                           c10::optional<at::Generator> generator) {
   torch::NoGradGuard no_grad;
   const int envs = batch_.size();
   if (argmax_option_envs < 0 || argmax_option_envs > envs) {
@@ -125,10 +127,11 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
     const torch::Tensor raw = to_tensor(batch_.observations());
     if (update_normalizer) policy.update_normalizer(raw);
     const torch::Tensor normalized = policy.normalize(raw);
-    const PolicyAction a =
-        argmax_option_envs == 0
-            ? act(policy, normalized, prev_options_, ActMode::kSampled)
-            : act_split(policy, normalized, prev_options_, argmax_option_envs);
+    const PolicyAction a = argmax_option_envs == 0
+                               ? act(policy, normalized, prev_options_,
+                                     ActMode::kSampled, -1, generator)
+                               : act_split(policy, normalized, prev_options_,
+                                           argmax_option_envs, generator);
     const torch::Tensor q = policy.option_values(normalized);
     torch::Tensor sent = a.action;
     if (clip_actions) sent = limits_.clip(sent);

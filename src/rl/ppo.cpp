@@ -82,7 +82,7 @@ Ppo::Ppo(Policy policy, PpoConfig config)
 Ppo::~Ppo() = default;
 
 PpoStats Ppo::update(const Rollout& rollout, const torch::Tensor& rewards,
-                     double progress) {
+                     double progress, c10::optional<at::Generator> generator) {
   const double scale =
       config_.lr_schedule == "linear" ? std::max(0.0, 1.0 - progress) : 1.0;
   set_lr(optimizers_->high.get(), config_.lr_high * scale);
@@ -111,7 +111,7 @@ PpoStats Ppo::update(const Rollout& rollout, const torch::Tensor& rewards,
   const int64_t total = rollout.observations.size(0);
   policy_->train();
   for (int epoch = 0; epoch < config_.epochs; ++epoch) {
-    const torch::Tensor order = torch::randperm(total, torch::kLong);
+    const torch::Tensor order = torch::randperm(total, generator, torch::kLong);
     double epoch_kl = 0;
     int epoch_batches = 0;
     for (int64_t start = 0; start < total; start += config_.minibatch) {

@@ -250,6 +250,10 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
         ++r.gaps_dropped;
         continue;
       }
+      if (length == 0) {  // terminal at its first observation: no step
+        ++r.empty_dropped;
+        continue;
+      }
       DemoEpisode episode;
       episode.source = path + "#" + std::to_string(id);
       episode.terminated = last.msg.terminated;
@@ -314,6 +318,11 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
   if (r.gaps_dropped > 0) {
     r.warnings.push_back(std::to_string(r.gaps_dropped) +
                          " episode(s) with gaps in their step indices dropped");
+  }
+  if (r.empty_dropped > 0) {
+    r.warnings.push_back(std::to_string(r.empty_dropped) +
+                         " episode(s) without a step dropped (terminal at "
+                         "their first observation)");
   }
   if (r.unanswered_dropped > 0) {
     r.warnings.push_back(std::to_string(r.unanswered_dropped) +

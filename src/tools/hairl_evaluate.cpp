@@ -28,7 +28,7 @@ int usage() {
 int main(int argc, char** argv) {
   if (argc < 2) return usage();
   const std::string path = argv[1];
-  int episodes = 20;
+  int64_t episodes = 20;
   uint64_t seed = 0;
   hairl::ActMode mode = hairl::ActMode::kDeterministic;
   std::string bag, models = HAIRL_MODEL_DIR;
@@ -62,9 +62,10 @@ int main(int argc, char** argv) {
       std::printf("episode %3zu  return %8.1f  length %4d\n", i,
                   stats.returns[i], stats.lengths[i]);
     }
-    std::printf("%d %s episodes of %s: %.1f +- %.1f (min %.1f, max %.1f)\n",
-                episodes, hairl::act_mode_name(mode), path.c_str(),
-                stats.mean(), stats.std(), stats.min(), stats.max());
+    std::printf("%lld %s episodes of %s: %.1f +- %.1f (min %.1f, max %.1f)\n",
+                static_cast<long long>(episodes), hairl::act_mode_name(mode),
+                path.c_str(), stats.mean(), stats.std(), stats.min(),
+                stats.max());
     if (!bag.empty()) {
       hairl::write_demo_bag(bag, evaluation.episodes, evaluation.control_period,
                             "evaluation of " + path);

@@ -288,6 +288,16 @@ TEST_F(Lockstep, UnknownParameterValuesFailAtStartNamingThem) {
   std::tie(status, text) = run_sim_node("_real_time_factor:=-2.0");
   EXPECT_NE(status, 0);
   EXPECT_NE(text.find("~real_time_factor is -2"), std::string::npos) << text;
+  // A value of the wrong type is refused, not replaced by the default.
+  std::tie(status, text) = run_sim_node("_seed:=abc");
+  EXPECT_NE(status, 0);
+  EXPECT_NE(text.find("/seed is 'abc'; expected an integer"), std::string::npos)
+      << text;
+  std::tie(status, text) = run_sim_node("_publish_tf:=maybe");
+  EXPECT_NE(status, 0);
+  EXPECT_NE(text.find("/publish_tf is 'maybe'; expected true or false"),
+            std::string::npos)
+      << text;
 }
 
 TEST_F(Realtime, StepsOnItsOwnAndPublishesAMonotonicClock) {

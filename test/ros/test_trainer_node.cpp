@@ -126,6 +126,16 @@ TEST(TrainerNode, EvaluatesTheRunsPolicyAndRecordsABag) {
   ASSERT_TRUE(ros::service::call("/trainer_node/evaluate", srv));
   EXPECT_FALSE(srv.response.success);
   EXPECT_NE(srv.response.message.find(bad), std::string::npos);
+  // So does an episode count past what runs side by side (uint32's largest
+  // would turn negative as an int).
+  srv.request.checkpoint = "";
+  srv.request.episodes = 4294967295u;
+  ASSERT_TRUE(ros::service::call("/trainer_node/evaluate", srv));
+  EXPECT_FALSE(srv.response.success);
+  EXPECT_NE(
+      srv.response.message.find("episodes is 4294967295; expected 1 to 10000"),
+      std::string::npos)
+      << srv.response.message;
 }
 
 TEST(TrainerNode, RefusesASecondRunAndStopsAfterSaving) {
@@ -138,6 +148,10 @@ TEST(TrainerNode, RefusesASecondRunAndStopsAfterSaving) {
   EXPECT_FALSE(second.success);
   EXPECT_NE(second.message.find("a run is going"), std::string::npos)
       << second.message;
+  const hairl::Train::Response negative = train(root + "/other", false, -5);
+  EXPECT_FALSE(negative.success);
+  EXPECT_NE(negative.message.find("iterations -5"), std::string::npos)
+      << negative.message;
   ASSERT_TRUE(wait_for([&] { return progress->of(run).size() >= 2; }, 60.0));
   std_srvs::Trigger stop;
   ASSERT_TRUE(ros::service::call("/trainer_node/stop", stop));

@@ -152,7 +152,7 @@ TEST_F(DemoBagTest, SeveralBagsCombineAndOptionLabelsAreKept) {
   EXPECT_EQ(d.episodes[2].options.front(), 1);
 }
 
-TEST_F(DemoBagTest, IncompleteGappedAndRepeatedEpisodesAreReported) {
+TEST_F(DemoBagTest, IncompleteGappedRepeatedAndEmptyEpisodesAreReported) {
   auto gapped = episode(3, 6, 3.0);
   gapped.erase(gapped.begin() + 4);  // drops the observation of step 2
   auto repeated = episode(4, 3, 4.0);
@@ -161,7 +161,7 @@ TEST_F(DemoBagTest, IncompleteGappedAndRepeatedEpisodesAreReported) {
   unanswered.erase(unanswered.begin() + 1);  // the action of step 0 was lost
   write_bag("mixed.bag",
             join({episode(1, 5, 1.0), episode(2, 4, 2.0, -1, false), gapped,
-                  repeated, unanswered}));
+                  repeated, unanswered, episode(6, 0, 6.0)}));
   DemoLoadReport report;
   const Demonstrations d = load_demo_bags({path("mixed.bag")}, "", &report);
   EXPECT_EQ(d.episodes.size(), 2u);
@@ -169,7 +169,8 @@ TEST_F(DemoBagTest, IncompleteGappedAndRepeatedEpisodesAreReported) {
   EXPECT_EQ(report.gaps_dropped, 1);
   EXPECT_EQ(report.repeats_dropped, 1);
   EXPECT_EQ(report.unanswered_dropped, 1);
-  EXPECT_EQ(report.warnings.size(), 3u);
+  EXPECT_EQ(report.empty_dropped, 1);  // terminal at step 0
+  EXPECT_EQ(report.warnings.size(), 4u);
 }
 
 TEST_F(DemoBagTest, UnstampedActionsAreTheOnesHeldAtTheNextObservation) {

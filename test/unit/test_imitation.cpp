@@ -336,6 +336,10 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   c.discriminator_gate = "g";
   EXPECT_NE(refusal(c).find("discriminator_gate is 'g'"), std::string::npos);
   c = TrainerConfig();
+  c.algo = "hbc";  // BC has no rollouts to train the posterior on
+  c.e_step = "posterior";
+  EXPECT_NE(refusal(c).find("use e_step 'viterbi'"), std::string::npos);
+  c = TrainerConfig();
   c.final_episodes = 0;
   EXPECT_THROW(c.validate(), std::invalid_argument);
   EXPECT_THROW(read_trainer_config(Config::from_string("itrations: 3")),
@@ -407,6 +411,20 @@ TEST(Trainer, RefusesDemosOfAnotherTask) {
   EXPECT_THROW(
       Trainer(tiny_config("hairl"), empty, HAIRL_MODEL_DIR, fresh_dir("none")),
       std::invalid_argument);
+  // An episode without a step (terminal at its first observation) is named.
+  Demonstrations stepless = scripted_demos("hopper", 2, 20);
+  stepless.episodes[1].observations.resize(0, stepless.observation_size);
+  stepless.episodes[1].actions.resize(0, stepless.action_size);
+  stepless.episodes[1].rewards.resize(0);
+  try {
+    Trainer(tiny_config("hairl"), stepless, HAIRL_MODEL_DIR,
+            fresh_dir("stepless"));
+    ADD_FAILURE() << "an episode without a step was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'scripted#1' has no step"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // Demos that never end by termination against a policy that falls: the
@@ -676,7 +694,12 @@ TEST(Trainer, ResumesAKilledRunToTheSameResult) {
     // Iterations 1-3, then "killed": the checkpoint is from iteration 2
     // and metrics.csv has a row for iteration 3 that the resume redoes.
     Trainer trainer(config, demos, HAIRL_MODEL_DIR, killed);
-    for (int i = 0; i < 3; ++i) trainer.iterate();
+    for (int i = 0; i < 3; ++i) {
+      trainer.iterate();
+      // Draws from LibTorch's global generator beside a run (trainer_node's
+      // ~evaluate building a policy) change nothing in it.
+      torch::randn({16});
+    }
   }
   std::unique_ptr<Trainer> resumed = Trainer::resume(killed, HAIRL_MODEL_DIR);
   EXPECT_EQ(resumed->iteration(), 2);
@@ -792,6 +815,33 @@ TEST(Trainer, FindsTheSubBehavioursOfUnlabelledDemos) {
   // Demo seeds 11-16 with run seeds 1-6: 1.000 each. Without the
   // nearest-mean rounds EM collapses to one option: 0.50 to 0.53.
   EXPECT_GT(label_agreement(found, truth, 2), 0.9);
+}
+
+// A diverged network (a NaN in the critic here, which no action shows) ends
+// the run before it reaches the checkpoint: state.pt still holds the last
+// good iteration.
+TEST(Trainer, StopsADivergedRunBeforeItsCheckpoint) {
+  const std::string dir = fresh_dir("diverged");
+  Trainer trainer(tiny_config("hairl"), scripted_demos("hopper", 2, 60),
+                  HAIRL_MODEL_DIR, dir);
+  for (int i = 0; i < 2; ++i) trainer.iterate();  // checkpoint at 2
+  const std::string saved = read_all(dir + "/state.pt");
+  {
+    torch::NoGradGuard no_grad;
+    for (auto& item : trainer.policy()->named_parameters()) {
+      if (item.key().rfind("critic", 0) == 0) item.value().fill_(NAN);
+    }
+  }
+  try {
+    trainer.iterate();
+    ADD_FAILURE() << "a non-finite network was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("iteration 3 left the"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(read_all(dir + "/state.pt"), saved);
+  EXPECT_EQ(Trainer::resume(dir, HAIRL_MODEL_DIR)->iteration(), 2);
 }
 
 TEST(Trainer, RefusesADamagedState) {

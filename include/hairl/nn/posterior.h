@@ -38,9 +38,11 @@ class PosteriorImpl : public torch::nn::Module {
 
   // Samples each sequence's options from the posterior, one step at a
   // time, feeding back the sampled option (the paper's E-step). Returns
-  // (T) long. Draws from LibTorch's default generator.
+  // (T) long. Draws from `generator`, or from LibTorch's default one when
+  // none is given.
   torch::Tensor sample(const torch::Tensor& normalized,
-                       const Segments& segments);
+                       const Segments& segments,
+                       c10::optional<at::Generator> generator = c10::nullopt);
 
   int options() const { return options_; }
 

@@ -41,8 +41,10 @@ class Collector {
   // (the rollout keeps the sampled ones, whose log-probabilities PPO needs).
   // The first `argmax_option_envs` environments take the argmax option with
   // a sampled action (ActMode::kArgmaxOptions), the others sample both.
+  // Draws from `generator`, or from LibTorch's default one when none is given.
   Rollout collect(PolicyImpl& policy, int steps, bool update_normalizer,
-                  bool clip_actions, int argmax_option_envs = 0);
+                  bool clip_actions, int argmax_option_envs = 0,
+                  c10::optional<at::Generator> generator = c10::nullopt);
 
   // Everything a resumed run needs to go on bit for bit: each environment's
   // state, the previous options and the running episode returns. load()

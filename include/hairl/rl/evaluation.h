@@ -20,13 +20,18 @@ struct EpisodeStats {
   double max() const;
 };
 
+// The most episodes one evaluation runs: they run side by side, each in an
+// environment of its own.
+constexpr int kMaxEvaluationEpisodes = 10000;
+
 // Runs `episodes` whole episodes side by side; episode i starts from Env
 // seed derive_seed(seed, i), so a result is reproducible and independent of
 // the training environments. Whatever `mode` samples is drawn from a
 // generator of its own, seeded by `seed` (a training run's random stream is
 // left alone). Actions are clipped to the
 // control range, as in training. With `record`, the episodes (observations,
-// the actions sent, options, rewards) are appended to it.
+// the actions sent, options, rewards) are appended to it. Throws
+// std::invalid_argument for `episodes` outside 1..kMaxEvaluationEpisodes.
 EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                              std::shared_ptr<const Task> task, int episodes,
                              uint64_t seed, ActMode mode,
@@ -43,7 +48,7 @@ struct CheckpointEvaluation {
 // does not fit its task.
 CheckpointEvaluation evaluate_checkpoint(const std::string& path,
                                          const std::string& model_dir,
-                                         int episodes, uint64_t seed,
+                                         int64_t episodes, uint64_t seed,
                                          ActMode mode, bool record);
 
 }  // namespace hairl

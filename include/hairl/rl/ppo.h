@@ -86,9 +86,11 @@ class Ppo {
 
   // One update on `rollout` whose learning rewards are `rewards` (T*B:
   // the task's, scaled, or a learned reward). `progress` in [0, 1) is the
-  // fraction of training done, for the learning-rate schedule.
+  // fraction of training done, for the learning-rate schedule. Shuffles
+  // with `generator`, or with LibTorch's default one when none is given.
   PpoStats update(const Rollout& rollout, const torch::Tensor& rewards,
-                  double progress);
+                  double progress,
+                  c10::optional<at::Generator> generator = c10::nullopt);
 
   const PpoConfig& config() const { return config_; }
 

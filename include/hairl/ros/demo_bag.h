@@ -75,6 +75,7 @@ struct DemoLoadReport {
   int episodes = 0;
   int incomplete_dropped = 0;  // no terminal observation (recording stopped)
   int gaps_dropped = 0;        // missing step indices
+  int empty_dropped = 0;       // terminal at step 0: no action was taken
   int repeats_dropped = 0;     // observations published twice (lockstep resend)
   int unanswered_dropped = 0;  // a step without an action (a message lost)
   std::vector<std::string> warnings;
