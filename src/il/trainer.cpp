@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numeric>
 #include <sstream>
 
@@ -448,9 +447,7 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
   std::filesystem::create_directories(output_dir);
   std::filesystem::remove(s.files.metrics);  // a fresh run's own log
   s.log = std::make_unique<CsvLog>(s.files.metrics, kColumns);
-  write_atomically(s.files.config, [&](const std::string& path) {
-    std::ofstream(path) << trainer_config_to_yaml(s.config);
-  });
+  write_text_atomically(s.files.config, trainer_config_to_yaml(s.config));
 }
 
 std::unique_ptr<Trainer> Trainer::resume(const std::string& output_dir,
@@ -501,26 +498,25 @@ Trainer::Report Trainer::report(int episodes) const {
   const EpisodeStats& stats = report.deterministic;
   const EpisodeStats& sampled = report.sampled_options;
   const State& s = *s_;
-  write_atomically(s.files.result, [&](const std::string& path) {
-    std::ofstream out(path);
-    out.precision(10);
-    out << "task: " << s.config.task << "\nalgo: " << s.config.algo
-        << "\nseed: " << s.config.seed << "\niterations: " << s.iteration
-        << "\nenv_steps: " << s.env_steps << "\nseconds: " << s.seconds
-        << "\ndemo_steps: " << s.demo_observations.size(0)
-        << "\ndemo_return: " << s.demo_return
-        << "\nbest_eval_return: " << s.best_return
-        << "\nfinal_episodes: " << stats.returns.size()
-        << "\nfinal_mean: " << stats.mean() << "\nfinal_std: " << stats.std()
-        << "\nfinal_min: " << stats.min() << "\nfinal_max: " << stats.max();
-    if (!sampled.returns.empty()) {
-      out << "\nsampled_options_mean: " << sampled.mean()
-          << "\nsampled_options_std: " << sampled.std()
-          << "\nsampled_options_min: " << sampled.min()
-          << "\nsampled_options_max: " << sampled.max();
-    }
-    out << "\npolicy: " << s.files.policy << "\n";
-  });
+  std::ostringstream out;
+  out.precision(10);
+  out << "task: " << s.config.task << "\nalgo: " << s.config.algo
+      << "\nseed: " << s.config.seed << "\niterations: " << s.iteration
+      << "\nenv_steps: " << s.env_steps << "\nseconds: " << s.seconds
+      << "\ndemo_steps: " << s.demo_observations.size(0)
+      << "\ndemo_return: " << s.demo_return
+      << "\nbest_eval_return: " << s.best_return
+      << "\nfinal_episodes: " << stats.returns.size()
+      << "\nfinal_mean: " << stats.mean() << "\nfinal_std: " << stats.std()
+      << "\nfinal_min: " << stats.min() << "\nfinal_max: " << stats.max();
+  if (!sampled.returns.empty()) {
+    out << "\nsampled_options_mean: " << sampled.mean()
+        << "\nsampled_options_std: " << sampled.std()
+        << "\nsampled_options_min: " << sampled.min()
+        << "\nsampled_options_max: " << sampled.max();
+  }
+  out << "\npolicy: " << s.files.policy << "\n";
+  write_text_atomically(s.files.result, out.str());
   return report;
 }
 

@@ -72,6 +72,15 @@ void write_atomically(const std::string& path,
              O_RDONLY | O_DIRECTORY);
 }
 
+void write_text_atomically(const std::string& path, const std::string& text) {
+  write_atomically(path, [&](const std::string& temporary) {
+    std::ofstream out(temporary, std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) throw CheckpointError("cannot write '" + path + "'");
+  });
+}
+
 void write_checked_file(const std::string& path, const std::string& kind,
                         uint32_t version, const std::string& payload) {
   std::string header = magic_for(kind);

@@ -10,7 +10,7 @@ namespace hairl {
 
 CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns,
                int64_t resume_after)
-    : columns_(columns.size()) {
+    : path_(path), columns_(columns.size()) {
   std::string header;
   for (const auto& c : columns) header += (header.empty() ? "" : ",") + c;
   std::ifstream existing(path);
@@ -27,9 +27,7 @@ CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns,
         kept += line + '\n';
       }
     }
-    write_atomically(path, [&kept](const std::string& temporary) {
-      std::ofstream(temporary) << kept;
-    });
+    write_text_atomically(path, kept);
   }
   out_.open(path, std::ios::app);
   if (!out_)
@@ -48,6 +46,10 @@ void CsvLog::row(const std::vector<double>& values) {
   for (size_t i = 0; i < values.size(); ++i)
     line << (i ? "," : "") << values[i];
   out_ << line.str() << '\n' << std::flush;
+  if (!out_) {
+    throw std::runtime_error("cannot append to metrics file '" + path_ +
+                             "' (is the disk full?)");
+  }
 }
 
 }  // namespace hairl

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "hairl/core/config.h"
+#include "hairl/io/checked_file.h"
 #include "hairl/io/checkpoint.h"
 #include "hairl/rl/policy_runner.h"
 
@@ -152,6 +153,14 @@ TEST_F(CheckpointTest, AFailedWriteLeavesTheOldFile) {
                std::runtime_error);
   EXPECT_EQ(bytes(), before);
   EXPECT_THROW(save_policy("/nonexistent/dir/p.pt", "hopper", *policy_, 0),
+               CheckpointError);
+  // Text files (a run's config.yaml, result.yaml) likewise.
+  const std::string text = dir_ + "/result.yaml";
+  write_text_atomically(text, "final_mean: 1\n");
+  std::ifstream in(text);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}),
+            "final_mean: 1\n");
+  EXPECT_THROW(write_text_atomically("/nonexistent/dir/result.yaml", "x\n"),
                CheckpointError);
 }
 

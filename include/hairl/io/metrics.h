@@ -18,9 +18,11 @@ class CsvLog {
   // run writes them again.
   CsvLog(const std::string& path, const std::vector<std::string>& columns,
          int64_t resume_after = -1);
+  // Throws std::runtime_error when the row cannot be written.
   void row(const std::vector<double>& values);
 
  private:
+  std::string path_;
   std::ofstream out_;
   size_t columns_;
 };
