@@ -15,6 +15,7 @@
 
 #include "../command.h"
 #include "hairl/ros/demo_bag.h"
+#include "hairl/ros/params.h"
 #include "ros_test_helpers.h"
 
 namespace {
@@ -71,6 +72,27 @@ hairl::Train::Response train(const std::string& output, bool resume,
   srv.request.demos = {demos};
   EXPECT_TRUE(ros::service::call("/trainer_node/train", srv));
   return srv.response;
+}
+
+// What every node reads its parameters with.
+TEST(Params, TakeTheirTypeOrTheFallbackAndNameAWrongValue) {
+  ros::NodeHandle pnh("~params_probe");
+  EXPECT_EQ(hairl::param(pnh, "unset", 7), 7);
+  pnh.setParam("count", 3);
+  pnh.setParam("word", std::string("abc"));
+  EXPECT_EQ(hairl::param(pnh, "count", 0), 3);
+  EXPECT_DOUBLE_EQ(hairl::param(pnh, "count", 0.5), 3.0);       // int as double
+  EXPECT_EQ(hairl::param<std::string>(pnh, "count", ""), "3");  // a folder
+  try {
+    hairl::param(pnh, "word", 0);
+    ADD_FAILURE() << "a string was taken as an integer";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "params_probe/word is 'abc'; expected an integer"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(hairl::param(pnh, "count", false), std::invalid_argument);
 }
 
 TEST(TrainerNode, TheLaunchedRunPublishesProgressAndLeavesItsFiles) {

@@ -15,7 +15,8 @@ namespace hairl {
 
 // ~key as a T, or `fallback` when it is not set. Throws
 // std::invalid_argument naming the parameter, its value and the type
-// expected when it is set to something else (an int is taken as a double).
+// expected when it is set to something else (an int is taken as a double,
+// and as its digits for a string).
 template <typename T>
 T param(const ros::NodeHandle& pnh, const std::string& key, const T& fallback) {
   if (!pnh.hasParam(key)) return fallback;
@@ -23,6 +24,13 @@ T param(const ros::NodeHandle& pnh, const std::string& key, const T& fallback) {
   if (pnh.getParam(key, value)) return value;
   XmlRpc::XmlRpcValue raw;
   pnh.getParam(key, raw);
+  // roslaunch types a value that looks like a number (output:=123, a run
+  // folder): a string parameter takes its digits.
+  if constexpr (std::is_same_v<T, std::string>) {
+    if (raw.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+      return std::to_string(static_cast<int>(raw));
+    }
+  }
   std::ostringstream shown;
   raw.write(shown);
   const char* expected = std::is_same_v<T, bool>     ? "true or false"
