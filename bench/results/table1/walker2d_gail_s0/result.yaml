@@ -1,0 +1,15 @@
+task: walker2d
+algo: gail
+seed: 0
+iterations: 2000
+env_steps: 8192000
+seconds: 3426.294531
+demo_steps: 5000
+demo_return: 5200.283595
+best_eval_return: 5045.283662
+final_episodes: 20
+final_mean: 4862.422505
+final_std: 709.7263751
+final_min: 1769.889288
+final_max: 5064.651628
+policy: /work/main/bench/results/table1/walker2d_gail_s0/policy.pt
