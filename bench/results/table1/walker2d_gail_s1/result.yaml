@@ -1,0 +1,15 @@
+task: walker2d
+algo: gail
+seed: 1
+iterations: 2000
+env_steps: 8192000
+seconds: 2371.880248
+demo_steps: 5000
+demo_return: 5227.313138
+best_eval_return: 4471.312561
+final_episodes: 20
+final_mean: 3508.551332
+final_std: 721.9850217
+final_min: 2025.168275
+final_max: 4512.847348
+policy: /work/main/bench/results/table1/walker2d_gail_s1/policy.pt
