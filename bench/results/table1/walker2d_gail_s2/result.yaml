@@ -1,0 +1,15 @@
+task: walker2d
+algo: gail
+seed: 2
+iterations: 2000
+env_steps: 8192000
+seconds: 2266.623734
+demo_steps: 5000
+demo_return: 5209.111951
+best_eval_return: 5147.945549
+final_episodes: 20
+final_mean: 5125.899318
+final_std: 53.40137295
+final_min: 4931.403271
+final_max: 5178.819727
+policy: /work/main/bench/results/table1/walker2d_gail_s2/policy.pt
