@@ -447,7 +447,7 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
   std::filesystem::create_directories(output_dir);
   std::filesystem::remove(s.files.metrics);  // a fresh run's own log
   s.log = std::make_unique<CsvLog>(s.files.metrics, kColumns);
-  write_text_atomically(s.files.config, trainer_config_to_yaml(s.config));
+  write_file_atomically(s.files.config, trainer_config_to_yaml(s.config));
 }
 
 std::unique_ptr<Trainer> Trainer::resume(const std::string& output_dir,
@@ -516,7 +516,7 @@ Trainer::Report Trainer::report(int episodes) const {
         << "\nsampled_options_max: " << sampled.max();
   }
   out << "\npolicy: " << s.files.policy << "\n";
-  write_text_atomically(s.files.result, out.str());
+  write_file_atomically(s.files.result, out.str());
   return report;
 }
 

@@ -72,10 +72,11 @@ void write_atomically(const std::string& path,
              O_RDONLY | O_DIRECTORY);
 }
 
-void write_text_atomically(const std::string& path, const std::string& text) {
+void write_file_atomically(const std::string& path,
+                           const std::string& contents) {
   write_atomically(path, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << text;
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(contents.data(), contents.size());
     out.close();
     if (!out) throw CheckpointError("cannot write '" + path + "'");
   });
@@ -87,13 +88,7 @@ void write_checked_file(const std::string& path, const std::string& kind,
   put<uint32_t>(header, version);
   put<uint64_t>(header, payload.size());
   put<uint64_t>(header, fnv1a(payload));
-  write_atomically(path, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(header.data(), header.size());
-    out.write(payload.data(), payload.size());
-    out.close();
-    if (!out) throw CheckpointError("cannot write '" + path + "'");
-  });
+  write_file_atomically(path, header + payload);
 }
 
 std::string read_checked_file(const std::string& path, const std::string& kind,

@@ -27,7 +27,7 @@ CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns,
         kept += line + '\n';
       }
     }
-    write_text_atomically(path, kept);
+    write_file_atomically(path, kept);
   }
   out_.open(path, std::ios::app);
   if (!out_)

@@ -37,21 +37,15 @@ double EpisodeStats::max() const {
                          : *std::max_element(returns.begin(), returns.end());
 }
 
-namespace {
-void check_episode_count(int64_t episodes) {
+EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
+                             std::shared_ptr<const Task> task, int64_t episodes,
+                             uint64_t seed, ActMode mode,
+                             std::vector<DemoEpisode>* record) {
   if (episodes < 1 || episodes > kMaxEvaluationEpisodes) {
     throw std::invalid_argument("episodes is " + std::to_string(episodes) +
                                 "; expected 1 to " +
                                 std::to_string(kMaxEvaluationEpisodes));
   }
-}
-}  // namespace
-
-EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
-                             std::shared_ptr<const Task> task, int episodes,
-                             uint64_t seed, ActMode mode,
-                             std::vector<DemoEpisode>* record) {
-  check_episode_count(episodes);
   // All episodes at once, one batched policy call per step.
   const ControlRange range = control_range(*model);
   std::vector<std::unique_ptr<Env>> envs;
@@ -136,7 +130,6 @@ CheckpointEvaluation evaluate_checkpoint(const std::string& path,
                                          const std::string& model_dir,
                                          int64_t episodes, uint64_t seed,
                                          ActMode mode, bool record) {
-  check_episode_count(episodes);  // before the narrowing below
   const PolicyCheckpoint checkpoint = load_policy(path);
   std::shared_ptr<const Task> task = make_task(checkpoint.task);
   ModelPtr model = load_model(model_dir + "/" + task->model_file());
@@ -147,9 +140,9 @@ CheckpointEvaluation evaluate_checkpoint(const std::string& path,
   result.episodes.task = checkpoint.task;
   result.episodes.observation_size = checkpoint.policy->observation_size();
   result.episodes.action_size = checkpoint.policy->action_size();
-  result.stats = evaluate_policy(*checkpoint.policy, model, task,
-                                 static_cast<int>(episodes), seed, mode,
-                                 record ? &result.episodes.episodes : nullptr);
+  result.stats =
+      evaluate_policy(*checkpoint.policy, model, task, episodes, seed, mode,
+                      record ? &result.episodes.episodes : nullptr);
   return result;
 }
 

@@ -156,11 +156,11 @@ TEST_F(CheckpointTest, AFailedWriteLeavesTheOldFile) {
                CheckpointError);
   // Text files (a run's config.yaml, result.yaml) likewise.
   const std::string text = dir_ + "/result.yaml";
-  write_text_atomically(text, "final_mean: 1\n");
+  write_file_atomically(text, "final_mean: 1\n");
   std::ifstream in(text);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}),
             "final_mean: 1\n");
-  EXPECT_THROW(write_text_atomically("/nonexistent/dir/result.yaml", "x\n"),
+  EXPECT_THROW(write_file_atomically("/nonexistent/dir/result.yaml", "x\n"),
                CheckpointError);
 }
 

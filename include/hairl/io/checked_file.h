@@ -21,10 +21,11 @@ class CheckpointError : public std::runtime_error {
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string&)>& write);
 
-// Writes `text` to `path` through write_atomically; throws CheckpointError
-// naming `path` when it cannot be written whole (a missing folder, a full
-// disk), leaving the old file.
-void write_text_atomically(const std::string& path, const std::string& text);
+// Writes `contents` to `path` through write_atomically; throws
+// CheckpointError naming `path` when it cannot be written whole (a missing
+// folder, a full disk), leaving the old file.
+void write_file_atomically(const std::string& path,
+                           const std::string& contents);
 
 // `kind` names the file's purpose in the magic ("policy", "trainer").
 void write_checked_file(const std::string& path, const std::string& kind,

@@ -33,7 +33,7 @@ constexpr int kMaxEvaluationEpisodes = 10000;
 // the actions sent, options, rewards) are appended to it. Throws
 // std::invalid_argument for `episodes` outside 1..kMaxEvaluationEpisodes.
 EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
-                             std::shared_ptr<const Task> task, int episodes,
+                             std::shared_ptr<const Task> task, int64_t episodes,
                              uint64_t seed, ActMode mode,
                              std::vector<DemoEpisode>* record = nullptr);
 
