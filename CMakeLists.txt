@@ -48,6 +48,8 @@ add_library(hairl_core
   src/sim/env_batch.cpp
   src/sim/model.cpp
   src/sim/tasks/ant.cpp
+  src/sim/tasks/antgoal.cpp
+  src/sim/tasks/antpush.cpp
   src/sim/tasks/hopper.cpp
   src/sim/tasks/patrol.cpp
   src/sim/tasks/planar_walker.cpp
@@ -65,6 +67,7 @@ add_library(hairl_learning
   src/io/metrics.cpp
   src/il/estep.cpp
   src/il/trainer.cpp
+  src/nn/antpush_expert.cpp
   src/nn/discriminator.cpp
   src/nn/flat_policy.cpp
   src/nn/mlp.cpp
@@ -154,6 +157,9 @@ target_link_libraries(train_expert hairl_learning)
 target_compile_definitions(train_expert PRIVATE
   HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
+add_executable(compose_antpush_expert src/tools/compose_antpush_expert.cpp)
+target_link_libraries(compose_antpush_expert hairl_learning)
+
 # Learning from demonstrations without ROS running.
 add_executable(hairl_train src/tools/hairl_train.cpp)
 target_include_directories(hairl_train PRIVATE ${catkin_INCLUDE_DIRS})
@@ -175,7 +181,7 @@ add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 
 install(TARGETS hairl_core hairl_learning hairl_ros hairl_bench_demos demo_recorder trainer_node
   sim_node policy_node hairl_bench
-  hairl_bench_options hairl_bench_policy hairl_bench_ros sim_demo train_expert hairl_train hairl_evaluate
+  hairl_bench_options hairl_bench_policy hairl_bench_ros sim_demo train_expert compose_antpush_expert hairl_train hairl_evaluate
   watch_episodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -203,6 +209,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_random.cpp
     test/unit/test_models.cpp
     test/unit/test_tasks.cpp
+    test/unit/test_antpush.cpp
     test/unit/test_env.cpp
     test/unit/main.cpp)
   target_link_libraries(test_sim hairl_core)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hairl/nn/antpush_expert.h"
 #include "hairl/nn/flat_policy.h"
 #include "hairl/nn/option_policy.h"
 
@@ -27,8 +28,9 @@ torch::Tensor gaussian_log_density(const GaussianParams& params,
 }  // namespace
 
 void PolicyConfig::validate() const {
-  require(kind == "option" || kind == "flat",
-          "kind is '" + kind + "'; expected 'option' or 'flat'");
+  require(
+      kind == "option" || kind == "flat" || kind == "antpush_expert",
+      "kind is '" + kind + "'; expected 'option', 'flat' or 'antpush_expert'");
   require(options >= 1,
           "options is " + std::to_string(options) + "; expected at least 1");
   require(embedding >= 1 && heads >= 1 && embedding % heads == 0,
@@ -145,6 +147,10 @@ Policy make_policy(int observation_size, int action_size,
   if (config.kind == "flat") {
     return std::make_shared<FlatPolicyImpl>(observation_size, action_size,
                                             config);
+  }
+  if (config.kind == "antpush_expert") {
+    return std::make_shared<AntPushExpertImpl>(observation_size, action_size,
+                                               config);
   }
   return std::make_shared<OptionPolicyImpl>(observation_size, action_size,
                                             config);

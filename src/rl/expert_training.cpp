@@ -6,7 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <numeric>
+#include <sstream>
 
+#include "hairl/io/checked_file.h"
 #include "hairl/io/checkpoint.h"
 #include "hairl/io/metrics.h"
 #include "hairl/nn/threads.h"
@@ -20,6 +22,92 @@ namespace {
 // final report's, so the checkpoint choice does not flatter the report.
 constexpr uint64_t kSelectionSeedStream = 1000;
 constexpr uint64_t kReportSeedStream = 2000;
+constexpr const char* kStateKind = "expert";
+constexpr uint32_t kStateVersion = 1;
+
+// What a stopped run needs to go on bit for bit (written after every
+// evaluation, atomically): counters, LibTorch's generator (the rollouts and
+// minibatches draw from it), the policy, the optimisers, the environments
+// and the reward scaler.
+struct ExpertState {
+  int iteration = 0;
+  uint64_t env_steps = 0;
+  double seconds = 0, best_return = -INFINITY;
+};
+
+std::string run_identity(const ExpertConfig& config) {
+  return config.task + ", seed " + std::to_string(config.seed) + ", " +
+         std::to_string(config.total_steps) + " steps";
+}
+
+void save_state(const std::string& path, const ExpertConfig& config,
+                const ExpertState& state, PolicyImpl& policy, const Ppo& ppo,
+                const Collector& collector, const RewardScaler& scaler) {
+  torch::serialize::OutputArchive archive;
+  archive.write("run", c10::IValue(run_identity(config)));
+  archive.write("counters",
+                torch::tensor({static_cast<int64_t>(state.iteration),
+                               static_cast<int64_t>(state.env_steps)}));
+  double figures[] = {state.seconds, state.best_return};
+  archive.write("figures",
+                torch::from_blob(figures, {2}, torch::kDouble).clone());
+  archive.write("torch_rng", at::detail::getDefaultCPUGenerator().get_state());
+  torch::serialize::OutputArchive nets, optimizers, envs, rewards;
+  policy.save(nets);
+  archive.write("policy", nets);
+  ppo.save(optimizers);
+  archive.write("ppo", optimizers);
+  collector.save(envs);
+  archive.write("collector", envs);
+  scaler.save(rewards);
+  archive.write("reward_scaler", rewards);
+  std::ostringstream payload;
+  archive.save_to(payload);
+  write_checked_file(path, kStateKind, kStateVersion, payload.str());
+}
+
+ExpertState load_state(const std::string& path, const ExpertConfig& config,
+                       PolicyImpl& policy, Ppo& ppo, Collector& collector,
+                       RewardScaler& scaler) {
+  const std::string payload =
+      read_checked_file(path, kStateKind, kStateVersion);
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(payload.data(), payload.size());
+    c10::IValue run;
+    archive.read("run", run);
+    if (run.toStringRef() != run_identity(config)) {
+      throw std::invalid_argument("it holds a run of " + run.toStringRef() +
+                                  ", not of " + run_identity(config));
+    }
+    torch::Tensor counters, figures, rng;
+    archive.read("counters", counters);
+    archive.read("figures", figures);
+    archive.read("torch_rng", rng);
+    torch::serialize::InputArchive nets, optimizers, envs, rewards;
+    archive.read("policy", nets);
+    policy.load(nets);
+    archive.read("ppo", optimizers);
+    ppo.load(optimizers);
+    archive.read("collector", envs);
+    collector.load(envs);
+    archive.read("reward_scaler", rewards);
+    scaler.load(rewards);
+    at::Generator generator = at::detail::getDefaultCPUGenerator();
+    generator.set_state(rng);
+    ExpertState state;
+    state.iteration = static_cast<int>(counters[0].item<int64_t>());
+    state.env_steps = static_cast<uint64_t>(counters[1].item<int64_t>());
+    state.seconds = figures[0].item<double>();
+    state.best_return = figures[1].item<double>();
+    return state;
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    throw CheckpointError(
+        "expert training state '" + path +
+        "' cannot be resumed: " + what.substr(0, what.find('\n')));
+  }
+}
 }  // namespace
 
 void ExpertConfig::validate() const {
@@ -63,22 +151,35 @@ ExpertResult train_expert(
                               collector.action_size(), config.policy);
   Ppo ppo(policy, ppo_config);
   RewardScaler scaler(ppo_config.envs, ppo_config.gamma);
+  const std::string state_path = output_dir + "/state.pt";
+  ExpertState state;
+  if (std::filesystem::exists(state_path)) {
+    state = load_state(state_path, config, *policy, ppo, collector, scaler);
+  }
   CsvLog log(
       output_dir + "/metrics.csv",
       {"iteration", "env_steps", "seconds", "steps_per_second", "train_return",
        "eval_return", "eval_std", "loss_low", "loss_value", "entropy_low",
-       "approx_kl", "clip_fraction", "explained_variance"});
+       "approx_kl", "clip_fraction", "explained_variance"},
+      state.iteration);
 
   const uint64_t per_iteration =
       static_cast<uint64_t>(ppo_config.envs) * ppo_config.steps;
   const int iterations = static_cast<int>(
       (config.total_steps + per_iteration - 1) / per_iteration);
   const std::string best_path = output_dir + "/expert.pt";
-  const auto start = std::chrono::steady_clock::now();
+  // A resumed run's clock goes on from the seconds it had spent.
+  const auto start =
+      std::chrono::steady_clock::now() -
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(state.seconds));
   ExpertProgress p;
   p.iterations = iterations;
-  p.best_return = -INFINITY;
-  for (int it = 0; it < iterations; ++it) {
+  p.best_return = state.best_return;
+  p.iteration = state.iteration;
+  p.env_steps = state.env_steps;
+  p.seconds = state.seconds;
+  for (int it = state.iteration; it < iterations; ++it) {
     const Rollout rollout = collector.collect(*policy, ppo_config.steps,
                                               ppo_config.normalize_observations,
                                               ppo_config.clip_actions);
@@ -120,6 +221,13 @@ ExpertResult train_expert(
              p.evaluated ? p.eval_return : NAN, p.evaluated ? p.eval_std : NAN,
              p.ppo.loss_low, p.ppo.loss_value, p.ppo.entropy_low,
              p.ppo.approx_kl, p.ppo.clip_fraction, p.ppo.explained_variance});
+    if (p.evaluated) {
+      state.iteration = p.iteration;
+      state.env_steps = p.env_steps;
+      state.seconds = p.seconds;
+      state.best_return = p.best_return;
+      save_state(state_path, config, state, *policy, ppo, collector, scaler);
+    }
     if (progress) progress(p);
   }
   save_policy(output_dir + "/last.pt", config.task, *policy, p.env_steps);

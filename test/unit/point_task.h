@@ -26,7 +26,7 @@ class PointReach : public Task {
     obs[1] = data.qvel[0];
   }
   double progress(const mjModel&, const mjData&) const override { return 0; }
-  StepOutcome outcome(const mjModel&, const mjData& data, double, const double*,
+  StepOutcome outcome(const mjModel&, mjData& data, double, const double*,
                       double) const override {
     return {-std::abs(data.qpos[0]), false};
   }

@@ -32,14 +32,16 @@ struct Scene {
 
 TEST(Tasks, RegistryNamesKnownTasksAndRefusesOthers) {
   EXPECT_EQ(task_names(),
-            (std::vector<std::string>{"ant", "hopper", "patrol", "walker2d"}));
+            (std::vector<std::string>{"ant", "antgoal", "antpush", "hopper",
+                                      "patrol", "walker2d"}));
   try {
     make_task("cheetah");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(
-                  "expected one of: ant, hopper, patrol, walker2d"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find(
+            "expected one of: ant, antgoal, antpush, hopper, patrol, walker2d"),
+        std::string::npos)
         << e.what();
   }
 }

@@ -19,7 +19,8 @@ namespace hairl {
 
 struct PolicyConfig {
   // "option": the SA hierarchical policy (attention high level, Gaussian low
-  // level per option); "flat": one MLP Gaussian policy and value.
+  // level per option); "flat": one MLP Gaussian policy and value;
+  // "antpush_expert": AntPush's composed expert (nn/antpush_expert.h).
   std::string kind = "option";
   int options = 4;        // N; a flat policy has 1
   int embedding = 40;     // E: width of the option context matrix W_C

@@ -47,7 +47,10 @@ class Task {
   // The quantity the reward measures progress of, read before the physics
   // steps and passed back to outcome() (for locomotion, the x position).
   virtual double progress(const mjModel& model, const mjData& data) const = 0;
-  virtual StepOutcome outcome(const mjModel& model, const mjData& data,
+  // What a task must remember within an episode (AntPush's sub-goal and
+  // step count) it keeps in the model's userdata, which is part of mjData:
+  // outcome() may update it, and an Env's saved state holds it.
+  virtual StepOutcome outcome(const mjModel& model, mjData& data,
                               double progress_before, const double* action,
                               double dt) const = 0;
 };
@@ -62,8 +65,25 @@ struct TaskOptions {
 // switching at the rail's ends; returns the sub-behaviour it followed.
 int patrol_expert_action(const double* observation, int option, double* action);
 
-// The tasks this package knows, by name ("hopper", "walker2d", "ant",
-// "patrol").
+// AntGoal's observation: the ant's state (qpos[0:15], qvel[0:14]) in its
+// own heading frame and the offset to `goal` (x, y) in that frame, its
+// length clipped to 5 m.
+constexpr int kAntGoalFeatures = 29;
+void ant_goal_features(const double* qpos, const double* qvel,
+                       const double* goal, double* features);
+
+// AntPush's composed expert's high level: the stage (0 walk left, 1 walk
+// up, 2 push the block right, 3 walk to the goal) for an AntPush
+// observation, never going back from `previous_stage` (any value outside
+// 0..3, such as the initial option, means none); and each stage's waypoint
+// (x, y), at which the stage's AntGoal skill walks.
+constexpr int kAntPushStages = 4;
+int antpush_stage(const double* observation, int previous_stage);
+// Throws std::invalid_argument for a stage outside 0..3.
+const double* antpush_waypoint(int stage);
+
+// The tasks this package knows, by name ("ant", "antgoal", "antpush",
+// "hopper", "patrol", "walker2d").
 // Throws std::invalid_argument naming the known tasks for any other name.
 std::unique_ptr<Task> make_task(const std::string& name,
                                 const TaskOptions& options = {});

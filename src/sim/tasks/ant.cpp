@@ -69,7 +69,7 @@ class Ant : public Task {
     return data.xpos[3 * kTorso];
   }
 
-  StepOutcome outcome(const mjModel& model, const mjData& data,
+  StepOutcome outcome(const mjModel& model, mjData& data,
                       double progress_before, const double* action,
                       double dt) const override {
     double control = 0.0;

@@ -36,7 +36,7 @@ class Patrol : public Task {
     observation[0] = data.qpos[0];
   }
   double progress(const mjModel&, const mjData&) const override { return 0; }
-  StepOutcome outcome(const mjModel&, const mjData& data, double,
+  StepOutcome outcome(const mjModel&, mjData& data, double,
                       const double* action, double) const override {
     return {std::abs(data.qvel[0]) - 0.1 * action[0] * action[0], false};
   }

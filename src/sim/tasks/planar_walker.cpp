@@ -45,7 +45,7 @@ void PlanarWalker::observe(const mjModel& model, const mjData& data,
   }
 }
 
-StepOutcome PlanarWalker::outcome(const mjModel& model, const mjData& data,
+StepOutcome PlanarWalker::outcome(const mjModel& model, mjData& data,
                                   double progress_before, const double* action,
                                   double dt) const {
   double control_cost = 0.0;

@@ -27,7 +27,7 @@ class PlanarWalker : public Task {
   double progress(const mjModel&, const mjData& data) const override {
     return data.qpos[0];
   }
-  StepOutcome outcome(const mjModel& model, const mjData& data,
+  StepOutcome outcome(const mjModel& model, mjData& data,
                       double progress_before, const double* action,
                       double dt) const override;
 

@@ -12,10 +12,9 @@ using Factory = std::function<std::unique_ptr<Task>(const TaskOptions&)>;
 // One line per task.
 const std::map<std::string, Factory>& registry() {
   static const std::map<std::string, Factory> factories = {
-      {"ant", make_ant},
-      {"hopper", make_hopper},
-      {"patrol", make_patrol},
-      {"walker2d", make_walker2d},
+      {"ant", make_ant},         {"antgoal", make_antgoal},
+      {"antpush", make_antpush}, {"hopper", make_hopper},
+      {"patrol", make_patrol},   {"walker2d", make_walker2d},
   };
   return factories;
 }

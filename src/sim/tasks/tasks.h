@@ -10,6 +10,8 @@ namespace hairl {
 std::unique_ptr<Task> make_hopper(const TaskOptions& options);
 std::unique_ptr<Task> make_walker2d(const TaskOptions& options);
 std::unique_ptr<Task> make_ant(const TaskOptions& options);
+std::unique_ptr<Task> make_antgoal(const TaskOptions& options);
+std::unique_ptr<Task> make_antpush(const TaskOptions& options);
 std::unique_ptr<Task> make_patrol(const TaskOptions& options);
 
 }  // namespace hairl

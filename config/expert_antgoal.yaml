@@ -1,0 +1,34 @@
+# PPO on AntGoal: the goal-directed locomotion skill of AntPush's composed
+# expert (bench/antpush_expert.sh; train_expert resumes from state.pt).
+task: antgoal             # the open-field ant walking to goals
+seed: 0                   # fixes the whole run
+total_steps: 10000000     # environment steps
+eval_every: 20            # iterations between deterministic evaluations (and state.pt)
+eval_episodes: 10         # episodes per evaluation (and in the final report)
+threads: 1                # LibTorch threads
+
+policy:
+  kind: flat              # one MLP Gaussian policy and a value critic
+  actor_hidden: [128, 128]
+  critic_hidden: [128, 128]
+  activation: tanh        # relu | tanh
+  log_std: parameter      # one learned log-std vector, as usual for PPO
+  log_std_init: -0.5      # std 0.6: the actions are clipped to [-1, 1]
+  log_std_min: -20.0
+  log_std_max: 2.0
+
+ppo:
+  envs: 16                # 16 x 256 = 4096 steps per iteration
+  steps: 256
+  epochs: 10
+  minibatch: 256
+  gamma: 0.99
+  lambda: 0.95            # GAE
+  clip: 0.2
+  lr_low: 3.0e-4          # the policy (a flat policy has no high level)
+  lr_critic: 3.0e-4
+  lr_schedule: linear     # linear (to 0 at the end) | constant
+  max_grad_norm: 0.5
+  normalize_observations: true
+  normalize_rewards: true # scale by the running std of discounted returns
+  clip_actions: true      # the simulator receives actions clipped to [-1, 1]

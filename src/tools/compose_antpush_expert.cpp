@@ -1,0 +1,37 @@
+// compose_antpush_expert: AntPush's composed expert from a trained AntGoal
+// skill (nn/antpush_expert.h).
+//
+//   compose_antpush_expert SKILL.pt OUTPUT.pt
+//
+// SKILL.pt is a flat policy checkpoint of task antgoal (train_expert with
+// config/expert_antgoal.yaml); OUTPUT.pt is a policy checkpoint of task
+// antpush that every policy tool and node loads.
+#include <cstdio>
+
+#include "hairl/io/checkpoint.h"
+#include "hairl/nn/antpush_expert.h"
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: compose_antpush_expert SKILL.pt OUTPUT.pt\n");
+    return 2;
+  }
+  try {
+    hairl::PolicyCheckpoint skill = hairl::load_policy(argv[1]);
+    if (skill.task != "antgoal") {
+      throw std::invalid_argument(std::string(argv[1]) + " is a policy for " +
+                                  skill.task + "; expected one for antgoal");
+    }
+    const hairl::Policy expert = hairl::make_policy(
+        107, 8, hairl::antpush_expert_config(skill.policy->config()));
+    dynamic_cast<hairl::AntPushExpertImpl&>(*expert).set_skill(*skill.policy);
+    hairl::save_policy(argv[2], "antpush", *expert, skill.training_steps);
+    std::printf("compose_antpush_expert: %s (skill of %llu steps) -> %s\n",
+                argv[1], static_cast<unsigned long long>(skill.training_steps),
+                argv[2]);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "compose_antpush_expert: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
