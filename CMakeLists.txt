@@ -221,6 +221,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_ppo.cpp
     test/unit/test_checkpoint.cpp
     test/unit/test_imitation.cpp
+    test/unit/test_antpush_expert.cpp
     test/unit/main.cpp)
   target_link_libraries(test_learning hairl_learning)
   target_compile_definitions(test_learning PRIVATE ${test_definitions})
@@ -241,6 +242,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sim_node ${catkin_LIBRARIES})
   add_dependencies(test_sim_node sim_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/ros/sim_node_realtime.test DEPENDENCIES test_sim_node)
+  add_rostest(test/ros/sim_node_antpush.test DEPENDENCIES test_sim_node)
 
   add_rostest_gtest(test_record test/ros/record.test test/ros/test_record.cpp)
   target_include_directories(test_record PRIVATE ${catkin_INCLUDE_DIRS})

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # make bench: simulation and deployment speed on Hopper, in one run: raw
-# MuJoCo, Env and EnvBatch (ratios to raw MuJoCo), ROS lockstep, policy
+# MuJoCo, Env and EnvBatch (ratios to raw MuJoCo; AntPush's too), ROS lockstep, policy
 # inference latency and the deployed sim <-> policy loop. Writes the tables
 # to bench/results/bench.txt too.
 set -euo pipefail
@@ -13,6 +13,8 @@ rate_file=$(mktemp)
   echo "# $(date -u +%Y-%m-%dT%H:%M:%SZ) on $(nproc) cores"
   rosrun hairl hairl_bench "$repo/models" --task hopper --steps "$steps" --raw-rate-file "$rate_file"
   raw_env_rate=$(cat "$rate_file")
+  echo
+  rosrun hairl hairl_bench "$repo/models" --task antpush --steps "$((steps / 5))"
   echo
   port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
   export ROS_MASTER_URI="http://127.0.0.1:$port"

@@ -27,6 +27,13 @@ double EpisodeStats::std() const {
   return std::sqrt(sum / returns.size());
 }
 
+double EpisodeStats::success_rate() const {
+  if (successes.empty()) return 0.0;
+  return static_cast<double>(
+             std::count(successes.begin(), successes.end(), true)) /
+         successes.size();
+}
+
 double EpisodeStats::min() const {
   return returns.empty() ? 0.0
                          : *std::min_element(returns.begin(), returns.end());
@@ -58,6 +65,7 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
   EpisodeStats stats;
   stats.returns.assign(episodes, 0.0);
   stats.lengths.assign(episodes, 0);
+  stats.successes.assign(episodes, false);
   std::vector<int> running(episodes);
   std::iota(running.begin(), running.end(), 0);
   torch::Tensor prev =
@@ -98,6 +106,7 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
       if (record) rewards[e].push_back(step.reward);
       terminated[e] = step.terminated;
       stats.returns[e] += step.reward;
+      if (step.success) stats.successes[e] = true;
       ++stats.lengths[e];
       if (!step.done()) {
         still.push_back(e);
@@ -137,6 +146,7 @@ CheckpointEvaluation evaluate_checkpoint(const std::string& path,
                    task->observation_size(*model), model->nu);
   CheckpointEvaluation result;
   result.control_period = model->opt.timestep * task->frame_skip();
+  result.has_goal = task->has_goal();
   result.episodes.task = checkpoint.task;
   result.episodes.observation_size = checkpoint.policy->observation_size();
   result.episodes.action_size = checkpoint.policy->action_size();

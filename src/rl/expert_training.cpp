@@ -197,11 +197,12 @@ ExpertResult train_expert(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
             .count();
     p.steps_per_second = p.env_steps / p.seconds;
-    if (!rollout.episode_returns.empty()) {
-      p.train_return = std::accumulate(rollout.episode_returns.begin(),
-                                       rollout.episode_returns.end(), 0.0) /
-                       rollout.episode_returns.size();
-    }
+    // NaN when no episode ended this iteration (not the last one's figure).
+    p.train_return = rollout.episode_returns.empty()
+                         ? NAN
+                         : std::accumulate(rollout.episode_returns.begin(),
+                                           rollout.episode_returns.end(), 0.0) /
+                               rollout.episode_returns.size();
     p.evaluated =
         p.iteration % config.eval_every == 0 || p.iteration == iterations;
     if (p.evaluated) {

@@ -83,6 +83,7 @@ EnvStep Env::step(const Eigen::Ref<const Eigen::VectorXd>& action) {
   ++total_steps_;
   last_.reward = outcome.reward;
   last_.terminated = outcome.terminated;
+  last_.success = outcome.success;
   last_.truncated = !outcome.terminated && step_ >= task_->horizon();
   return last_;
 }

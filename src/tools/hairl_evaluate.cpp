@@ -59,13 +59,18 @@ int main(int argc, char** argv) {
         path, models, episodes, seed, mode, !bag.empty());
     const hairl::EpisodeStats& stats = evaluation.stats;
     for (size_t i = 0; i < stats.returns.size(); ++i) {
-      std::printf("episode %3zu  return %8.1f  length %4d\n", i,
-                  stats.returns[i], stats.lengths[i]);
+      std::printf("episode %3zu  return %8.1f  length %4d%s\n", i,
+                  stats.returns[i], stats.lengths[i],
+                  stats.successes[i] ? "  success" : "");
     }
-    std::printf("%lld %s episodes of %s: %.1f +- %.1f (min %.1f, max %.1f)\n",
+    std::printf("%lld %s episodes of %s: %.1f +- %.1f (min %.1f, max %.1f)",
                 static_cast<long long>(episodes), hairl::act_mode_name(mode),
                 path.c_str(), stats.mean(), stats.std(), stats.min(),
                 stats.max());
+    if (evaluation.has_goal) {
+      std::printf("; success rate %.1f %%", 100.0 * stats.success_rate());
+    }
+    std::printf("\n");
     if (!bag.empty()) {
       hairl::write_demo_bag(bag, evaluation.episodes, evaluation.control_period,
                             "evaluation of " + path);

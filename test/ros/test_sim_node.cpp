@@ -70,6 +70,7 @@ class SimNodeTest : public ::testing::Test {
 
 using Lockstep = SimNodeTest;
 using Realtime = SimNodeTest;
+using AntPushSim = SimNodeTest;
 
 TEST_F(Lockstep, InfoDescribesTheHopper) {
   hairl::GetInfo info;
@@ -340,3 +341,32 @@ TEST_F(Realtime, StepsOnItsOwnAndPublishesAMonotonicClock) {
 int main(int argc, char** argv) {
   return hairl::test::run_all_tests(argc, argv, "test_sim_node");
 }
+
+namespace {
+
+TEST_F(AntPushSim, PublishesTheBlocksJointsAndFrame) {
+  hairl::GetInfo info;
+  ASSERT_TRUE(ros::service::call(kSim + "/get_info", info));
+  EXPECT_EQ(info.response.task, "antpush");
+  EXPECT_EQ(info.response.observation_dim, 107u);
+  Latest<sensor_msgs::JointState> joints(nh, "joint_states");
+  tf2_ros::Buffer tf_buffer;
+  tf2_ros::TransformListener listener(tf_buffer);
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  ASSERT_TRUE(wait_for([&] { return joints.count > 0; }));
+  const auto js = joints.get();
+  // Eight hinges and the block's two slide joints.
+  ASSERT_EQ(js->name.size(), 10u);
+  EXPECT_EQ(js->name[8], "movable_x_2_2");
+  EXPECT_EQ(js->name[9], "movable_y_2_2");
+  ASSERT_TRUE(wait_for([&] {
+    return tf_buffer.canTransform("world", "movable_2_2", ros::Time(0));
+  }));
+  const auto block =
+      tf_buffer.lookupTransform("world", "movable_2_2", ros::Time(0));
+  EXPECT_NEAR(block.transform.translation.y, 8.0, 0.5);
+  EXPECT_NEAR(block.transform.translation.z, 2.0, 0.1);
+}
+
+}  // namespace

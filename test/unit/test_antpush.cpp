@@ -254,11 +254,13 @@ TEST(AntPush, RewardFollowsTheSubGoals) {
   out = task.outcome(scene.model(), *scene.data, 7.0, action.data(), 0.1);
   EXPECT_NEAR(out.reward, 2.5 - 0.01, 1e-12);
   EXPECT_FALSE(out.terminated);
+  EXPECT_FALSE(out.success);
   EXPECT_EQ(scene.data->userdata[0], 3);
   scene.place(0, 15.5);  // 3.5 from the goal: +100 and the end
   out = task.outcome(scene.model(), *scene.data, 4.5, action.data(), 0.1);
   EXPECT_NEAR(out.reward, 100.0 + 1.0 - 0.01, 1e-12);
   EXPECT_TRUE(out.terminated);
+  EXPECT_TRUE(out.success);
 }
 
 TEST(AntPush, TerminatesWhenTheTorsoLeavesItsHeights) {
@@ -274,7 +276,7 @@ TEST(AntPush, TerminatesWhenTheTorsoLeavesItsHeights) {
   EXPECT_FALSE(terminated(0.55));
   EXPECT_FALSE(terminated(0.31));
   EXPECT_FALSE(terminated(0.99));
-  EXPECT_TRUE(terminated(0.3));
+  EXPECT_TRUE(terminated(0.3));  // a fall: terminated, no success
   EXPECT_TRUE(terminated(0.2));
   EXPECT_TRUE(terminated(1.0));
   EXPECT_TRUE(terminated(std::numeric_limits<double>::quiet_NaN()));

@@ -14,8 +14,10 @@ namespace hairl {
 struct EpisodeStats {
   std::vector<double> returns;
   std::vector<int> lengths;
+  std::vector<bool> successes;  // the episode reached the task's goal
   double mean() const;
-  double std() const;  // population standard deviation
+  double success_rate() const;  // the fraction of successes
+  double std() const;           // population standard deviation
   double min() const;
   double max() const;
 };
@@ -42,6 +44,7 @@ struct CheckpointEvaluation {
   EpisodeStats stats;
   Demonstrations episodes;    // filled when asked to record
   double control_period = 0;  // seconds per step (for a bag of `episodes`)
+  bool has_goal = false;      // the task reports successes (Task::has_goal)
 };
 // Loads the policy at `path` and its task's model from `model_dir`, then
 // runs evaluate_policy. Throws CheckpointError for a bad file or one that

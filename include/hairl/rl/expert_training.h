@@ -43,7 +43,8 @@ struct ExpertProgress {
   int iteration = 0, iterations = 0;
   uint64_t env_steps = 0;
   double seconds = 0, steps_per_second = 0;
-  double train_return = 0;  // mean of the episodes finished this iteration
+  double train_return =
+      0;  // mean of the episodes ended this iteration (NaN: none)
   bool evaluated = false;
   double eval_return = 0, eval_std = 0, best_return = 0;
   PpoStats ppo;

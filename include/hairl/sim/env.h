@@ -17,6 +17,7 @@ struct EnvStep {
   double reward = 0.0;
   bool terminated = false;  // the task ended the episode: no bootstrap
   bool truncated = false;   // the time limit ended it: bootstrap from here
+  bool success = false;     // the task's goal was reached at this step
   bool done() const { return terminated || truncated; }
 };
 

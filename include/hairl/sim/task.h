@@ -18,6 +18,7 @@ namespace hairl {
 struct StepOutcome {
   double reward = 0.0;
   bool terminated = false;
+  bool success = false;  // the task's goal was reached (AntPush's room)
 };
 
 class Task {
@@ -31,6 +32,9 @@ class Task {
   virtual int frame_skip() const = 0;
   // Steps after which an episode is truncated (a time limit, not a failure).
   virtual int horizon() const { return 1000; }
+  // Whether the task has a goal whose reaching outcome() reports
+  // (StepOutcome::success), so that a success rate means something.
+  virtual bool has_goal() const { return false; }
   // Whether cfrc_ext must be computed after the physics steps.
   virtual bool needs_contact_forces() const { return false; }
 

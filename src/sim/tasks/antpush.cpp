@@ -85,19 +85,21 @@ class AntPush : public Task {
   std::string name() const override { return "antpush"; }
   std::string model_file() const override { return "antpush.xml"; }
   int frame_skip() const override { return 5; }
+  bool has_goal() const override { return true; }
 
   void check_model(const mjModel& model) const override {
     const int block = mj_name2id(&model, mjOBJ_BODY, "movable_2_2");
-    if (model.nq != kAntQpos + 2 || model.nv != kAntQvel + 2 || model.nu != 8 ||
+    if (block != kBlock || model.nq != kAntQpos + 2 ||
+        model.nv != kAntQvel + 2 || model.nu != 8 ||
         model.jnt_type[0] != mjJNT_FREE || block < 0 || model.nuserdata < 2) {
       throw std::invalid_argument(
-          "antpush needs the ant (a free joint first, 8 actuators) with the "
-          "body movable_2_2 on two slide joints (nq = 17, nv = 16) and "
+          "antpush needs the ant (a free joint first, 8 actuators) and then "
+          "the body movable_2_2 on two slide joints (nq = 17, nv = 16) and "
           "nuserdata >= 2; this model has nq = " +
           std::to_string(model.nq) + ", nv = " + std::to_string(model.nv) +
           ", nu = " + std::to_string(model.nu) +
           ", nuserdata = " + std::to_string(model.nuserdata) +
-          (block < 0 ? ", no movable_2_2" : ""));
+          (block != kBlock ? ", movable_2_2 not the last body" : ""));
     }
   }
 
@@ -126,7 +128,7 @@ class AntPush : public Task {
     data.userdata[kTimeSlot] = 0;
   }
 
-  void observe(const mjModel& model, const mjData& data,
+  void observe(const mjModel&, const mjData& data,
                double* observation) const override {
     observation = std::copy(data.qpos, data.qpos + kAntQpos, observation);
     observation = std::copy(data.qvel, data.qvel + kAntQvel, observation);
@@ -142,9 +144,8 @@ class AntPush : public Task {
                     i * kScaling - kRobotY - robot_y, kWalls, observation);
       }
     }
-    const int block = mj_name2id(&model, mjOBJ_BODY, "movable_2_2");
-    update_view(data.xpos[3 * block] - robot_x,
-                data.xpos[3 * block + 1] - robot_y, kBlocks, observation);
+    update_view(data.xpos[3 * kBlock] - robot_x,
+                data.xpos[3 * kBlock + 1] - robot_y, kBlocks, observation);
     observation += kViewSize;
     *observation++ = data.userdata[kTimeSlot] * kTimeScale;
     *observation++ = kSubGoals[kFinalGoal][0];
@@ -182,11 +183,13 @@ class AntPush : public Task {
     // it ends the episode, as Ant's does.
     outcome.terminated =
         reached || !finite || height <= kMinHeight || height >= kMaxHeight;
+    outcome.success = reached;
     return outcome;
   }
 
  private:
-  static constexpr int kTorso = 1;  // body id of the torso
+  static constexpr int kTorso = 1;   // body id of the torso
+  static constexpr int kBlock = 14;  // movable_2_2, after the ant's 13
   static const double* target(const mjData& data) {
     return kSubGoals[static_cast<int>(data.userdata[kSubGoalSlot]) + 1];
   }

@@ -1,0 +1,205 @@
+// AntPush's composed expert: scripted stages as options over the AntGoal
+// skill, its checkpoint, and its refusals; and expert training's resume.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "hairl/io/checkpoint.h"
+#include "hairl/nn/antpush_expert.h"
+#include "hairl/rl/evaluation.h"
+#include "hairl/rl/expert_training.h"
+#include "test_helpers.h"
+
+namespace hairl {
+namespace {
+
+PolicyConfig skill_config() {
+  PolicyConfig c;
+  c.kind = "flat";
+  c.actor_hidden = {16};
+  c.critic_hidden = {16};
+  c.log_std = "parameter";
+  return c;
+}
+
+struct Composed {
+  Policy skill, expert;
+};
+
+Composed compose() {
+  torch::manual_seed(3);
+  Composed c;
+  c.skill = make_policy(kAntGoalFeatures, 8, skill_config());
+  // A skill normaliser away from the identity, so that copying it matters.
+  c.skill->update_normalizer(torch::randn({64, kAntGoalFeatures}) * 2 + 1);
+  c.expert = make_policy(107, 8, antpush_expert_config(skill_config()));
+  dynamic_cast<AntPushExpertImpl&>(*c.expert).set_skill(*c.skill);
+  return c;
+}
+
+// An AntPush observation from a resting ant placed at (x, y).
+torch::Tensor observation_at(double x, double y) {
+  test::TaskFixture f = test::load_task("antpush");
+  Env env(f.model, f.task, 0);
+  env.reset();
+  Eigen::VectorXd obs = env.observation();
+  obs[0] = x;
+  obs[1] = y;
+  return torch::from_blob(obs.data(), {1, obs.size()}, torch::kDouble).clone();
+}
+
+TEST(AntPushExpert, OptionsAreTheScriptedStages) {
+  Composed c = compose();
+  const torch::Tensor obs = torch::cat(
+      {observation_at(0, 0), observation_at(-8, 0), observation_at(-8, 8),
+       observation_at(3, 8), observation_at(1, 9)});
+  const int none = c.expert->initial_option();
+  const torch::Tensor prev = torch::tensor({none, none, none, none, 3});
+  const PolicyAction a =
+      act(*c.expert, c.expert->normalize(obs), prev, ActMode::kDeterministic);
+  EXPECT_TRUE(a.option.equal(torch::tensor({0, 1, 2, 3, 3})));
+  EXPECT_TRUE(torch::allclose(a.log_prob_high, torch::zeros({5})));
+}
+
+TEST(AntPushExpert, ActionsAreTheSkillsTowardEachStagesWaypoint) {
+  Composed c = compose();
+  const torch::Tensor obs = observation_at(-8, 8);  // stage 2: the push
+  const PolicyAction a =
+      act(*c.expert, c.expert->normalize(obs),
+          torch::tensor({c.expert->initial_option()}), ActMode::kDeterministic);
+  const torch::Tensor row = obs.contiguous();
+  std::vector<double> features(kAntGoalFeatures);
+  const double* o = row.data_ptr<double>();
+  ant_goal_features(o, o + 15, antpush_waypoint(2), features.data());
+  const torch::Tensor f =
+      torch::from_blob(features.data(), {1, kAntGoalFeatures}, torch::kDouble)
+          .clone();
+  const PolicyAction expected =
+      act(*c.skill, c.skill->normalize(f), torch::tensor({1}),
+          ActMode::kDeterministic);
+  EXPECT_TRUE(torch::allclose(a.action, expected.action, 1e-5, 1e-6));
+}
+
+TEST(AntPushExpert, CheckpointRoundTripKeepsTheSkill) {
+  Composed c = compose();
+  const std::string path = testing::TempDir() + "/antpush_expert.pt";
+  save_policy(path, "antpush", *c.expert, 7);
+  PolicyCheckpoint loaded = load_policy(path);
+  EXPECT_EQ(loaded.task, "antpush");
+  EXPECT_EQ(loaded.policy->config().kind, "antpush_expert");
+  const torch::Tensor obs = torch::cat(
+      {observation_at(0, 0), observation_at(-8, 0), observation_at(-8, 8)});
+  const torch::Tensor prev = torch::full({3}, 4, torch::kLong);
+  const PolicyAction a =
+      act(*c.expert, c.expert->normalize(obs), prev, ActMode::kDeterministic);
+  const PolicyAction b = act(*loaded.policy, loaded.policy->normalize(obs),
+                             prev, ActMode::kDeterministic);
+  EXPECT_TRUE(a.action.equal(b.action));
+  EXPECT_TRUE(a.option.equal(b.option));
+  // Given to another task, it is refused by name.
+  try {
+    check_compatible(loaded, path, "ant", 27, 8);
+    FAIL();
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("is for antpush (107 observations"),
+              std::string::npos)
+        << e.what();
+  }
+  // It runs whole AntPush episodes like any policy.
+  test::TaskFixture f = test::load_task("antpush");
+  const EpisodeStats stats = evaluate_policy(*loaded.policy, f.model, f.task, 2,
+                                             5, ActMode::kDeterministic);
+  EXPECT_EQ(stats.successes.size(), 2u);
+}
+
+TEST(AntPushExpert, RefusesASkillOfAnotherShape) {
+  const Composed c = compose();
+  const Policy ant = make_policy(27, 8, skill_config());
+  try {
+    dynamic_cast<AntPushExpertImpl&>(*c.expert).set_skill(*ant);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("flat antgoal policy (29"),
+              std::string::npos)
+        << e.what();
+  }
+  PolicyConfig wider = skill_config();
+  wider.actor_hidden = {32};
+  const Policy other = make_policy(kAntGoalFeatures, 8, wider);
+  EXPECT_THROW(dynamic_cast<AntPushExpertImpl&>(*c.expert).set_skill(*other),
+               std::invalid_argument);
+  EXPECT_THROW(make_policy(27, 8, antpush_expert_config(skill_config())),
+               std::invalid_argument);
+}
+
+std::vector<std::string> rows_without_time(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    // Drop the seconds and steps_per_second columns (3rd and 4th).
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    std::string kept;
+    for (size_t i = 0; i < cells.size(); ++i) {
+      if (i != 2 && i != 3) kept += cells[i] + ",";
+    }
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+TEST(ExpertTraining, AStoppedRunResumesBitForBit) {
+  ExpertConfig config;
+  config.task = "patrol";
+  config.seed = 4;
+  config.eval_every = 2;
+  config.eval_episodes = 2;
+  config.policy = skill_config();
+  config.ppo.envs = 2;
+  config.ppo.steps = 64;
+  config.ppo.minibatch = 32;
+  config.ppo.epochs = 2;
+  config.total_steps = 6 * 128;
+  const std::string straight = testing::TempDir() + "/expert_straight";
+  const std::string stopped = testing::TempDir() + "/expert_stopped";
+  std::filesystem::remove_all(straight);
+  std::filesystem::remove_all(stopped);
+  train_expert(config, HAIRL_MODEL_DIR, straight, nullptr);
+  // Stopped after its evaluation at iteration 4 (the progress callback
+  // runs after state.pt is written), then run again to the end; the
+  // default generator is disturbed in between, as another run would.
+  try {
+    train_expert(config, HAIRL_MODEL_DIR, stopped, [](const ExpertProgress& p) {
+      if (p.iteration == 4) throw std::runtime_error("stop");
+    });
+    FAIL();
+  } catch (const std::runtime_error&) {
+  }
+  torch::randn({100});
+  train_expert(config, HAIRL_MODEL_DIR, stopped, nullptr);
+  EXPECT_EQ(rows_without_time(straight + "/metrics.csv"),
+            rows_without_time(stopped + "/metrics.csv"));
+  const PolicyCheckpoint a = load_policy(straight + "/last.pt");
+  const PolicyCheckpoint b = load_policy(stopped + "/last.pt");
+  const auto pa = a.policy->parameters(), pb = b.policy->parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(pa[i].equal(pb[i]));
+  // Another run's state is refused by name.
+  config.seed = 5;
+  try {
+    train_expert(config, HAIRL_MODEL_DIR, stopped, nullptr);
+    FAIL();
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds a run of patrol, seed 4"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hairl
