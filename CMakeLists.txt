@@ -21,6 +21,7 @@ find_package(mujoco REQUIRED)
 find_package(Torch REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
 
 add_message_files(FILES Action.msg DemoInfo.msg Observation.msg
   OptionSwitch.msg RecordProgress.msg TrainProgress.msg)
@@ -43,6 +44,7 @@ catkin_package(
 add_library(hairl_core
   src/core/config.cpp
   src/core/random.cpp
+  src/core/thread_pool.cpp
   src/il/demonstrations.cpp
   src/sim/env.cpp
   src/sim/env_batch.cpp
@@ -57,7 +59,7 @@ add_library(hairl_core
   src/sim/tasks/walker2d.cpp)
 target_include_directories(hairl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(hairl_core PUBLIC mujoco::mujoco Eigen3::Eigen
+target_link_libraries(hairl_core PUBLIC mujoco::mujoco Eigen3::Eigen Threads::Threads
   PRIVATE yaml-cpp)
 
 add_library(hairl_learning
@@ -211,6 +213,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_tasks.cpp
     test/unit/test_antpush.cpp
     test/unit/test_env.cpp
+    test/unit/test_thread_pool.cpp
     test/unit/main.cpp)
   target_link_libraries(test_sim hairl_core)
   target_compile_definitions(test_sim PRIVATE ${test_definitions})

@@ -12,9 +12,9 @@ set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-sed "s/^threads: 1 /threads: ${THREADS:-1} /" "$repo/config/hairl.yaml" > "$dir/config.yaml"
-"$ws/devel/lib/hairl/hairl_train" "$dir/config.yaml" "$dir/run" \
-  --demos "$repo/data/demos/hopper.bag" --iterations "${ITERATIONS:-60}" > "$dir/log" 2>&1
+"$ws/devel/lib/hairl/hairl_train" "$repo/config/hairl.yaml" "$dir/run" \
+  --demos "$repo/data/demos/hopper.bag" --iterations "${ITERATIONS:-60}" \
+  --threads "${THREADS:-1}" > "$dir/log" 2>&1
 python3 - "$dir/run/metrics.csv" "${THREADS:-1}" <<'PY' | tee -a "$repo/bench/results/hairl_speed.txt"
 import csv, sys, datetime
 rows = list(csv.DictReader(open(sys.argv[1])))

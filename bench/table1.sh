@@ -36,6 +36,7 @@ run() {
     rm -rf "$dir"
     "$tool" "$repo/config/hairl.yaml" "$dir" --demos "$bag" --task "$task" \
       --algo "$algo" --seed "$seed" --demo-steps "${demo_steps[$task]}" \
+      --threads "$threads" \
       ${ITERATIONS:+--iterations $ITERATIONS} > "$dir.log" 2>&1 || { echo "$name failed: $dir.log"; return; }
   fi
   [ -f "$dir/result.yaml" ] || return 0  # stopped: resumes next time
@@ -45,7 +46,10 @@ run() {
   echo "done $name: ${r[final_mean]} +- ${r[final_std]} (demos ${r[demo_return]})"
 }
 export -f run
-export out csv tool repo
+# The runs side by side share the cores.
+threads=$(( $(nproc) / ${PARALLEL:-2} ))
+[ "$threads" -ge 1 ] || threads=1
+export out csv tool repo threads
 export demo_steps_hopper=${demo_steps[hopper]} demo_steps_walker2d=${demo_steps[walker2d]}
 
 # H-AIRL first on every task (with the reference demos), the comparison set

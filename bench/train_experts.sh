@@ -19,9 +19,9 @@ declare -A target=([hopper]=3000 [walker2d]=4000)
 run() {
   local task=$1 seed=$2 dir="$out/experts/${1}_s$2"
   if [ -f "$dir/result.yaml" ]; then echo "skip $task seed $seed (done)"; return; fi
-  rm -rf "$dir"
+  # No rm: a stopped run goes on from its state.pt.
   "$ws/devel/lib/hairl/train_expert" "$repo/config/expert_$task.yaml" "$dir" \
-    --seed "$seed" > "$dir.log" 2>&1
+    --seed "$seed" --threads 1 >> "$dir.log" 2>&1
   local -A r
   while IFS=': ' read -r key value; do r[$key]=$value; done < "$dir/result.yaml"
   local met=no

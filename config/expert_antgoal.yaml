@@ -5,7 +5,7 @@ seed: 0                   # fixes the whole run
 total_steps: 10000000     # environment steps
 eval_every: 20            # iterations between deterministic evaluations (and state.pt)
 eval_episodes: 10         # episodes per evaluation (and in the final report)
-threads: 1                # LibTorch threads
+threads: auto             # threads stepping the environments: auto (every core) or N; results do not depend on it (updates stay on one thread: nn/threads.h)
 
 policy:
   kind: flat              # one MLP Gaussian policy and a value critic

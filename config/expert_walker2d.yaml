@@ -4,7 +4,7 @@ seed: 0                   # fixes the whole run
 total_steps: 3000000      # environment steps
 eval_every: 10            # iterations between deterministic evaluations
 eval_episodes: 10         # episodes per evaluation (and in the final report)
-threads: 1                # LibTorch threads; two runs share the 2 cores best at 1
+threads: auto             # threads stepping the environments: auto (every core) or N; results do not depend on it (updates stay on one thread: nn/threads.h)
 
 policy:
   kind: flat              # one MLP Gaussian policy and a value critic

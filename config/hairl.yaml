@@ -144,7 +144,7 @@ eval_every: 5             # iterations between evaluations (reference 5)
 eval_episodes: 8          # deterministic episodes per evaluation (reference 8)
 final_episodes: 20        # deterministic episodes of the final evaluation (result.yaml); more than 8 for a steadier figure
 checkpoint_every: 10      # iterations between resumable checkpoints
-threads: 1                # LibTorch threads; two runs share the 2 cores best at 1
+threads: auto             # threads stepping the environments: auto (every core) or N; results do not depend on it (updates stay on one thread: nn/threads.h)
 
 policy:                   # the SA hierarchical policy (nn/option_policy.h)
   options: 4              # N

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "hairl/core/thread_pool.h"
+
 namespace hairl {
 
 struct Config::Impl {
@@ -104,6 +106,32 @@ void Config::read(const std::string& key, double& value) const {
 void Config::read(const std::string& key, std::string& value) const {
   read_scalar(*this, impl_->node, key, value, "a string");
 }
+int ThreadCount::resolve() const {
+  return is_auto() ? available_cores() : count;
+}
+
+void Config::read(const std::string& key, ThreadCount& value) const {
+  if (!has(key)) return;
+  std::string text;
+  read_scalar(*this, impl_->node, key, text, "auto or a positive integer");
+  if (text == "auto") {
+    value.count = 0;
+    return;
+  }
+  size_t used = 0;
+  int number = 0;
+  try {
+    number = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || number < 1) {
+    throw std::invalid_argument(origin() + ": " + key + " is '" + text +
+                                "'; expected auto or a positive integer");
+  }
+  value.count = number;
+}
+
 void Config::read(const std::string& key, std::vector<int>& value) const {
   if (!has(key)) return;
   const YAML::Node node = impl_->node[key];

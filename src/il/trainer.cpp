@@ -135,7 +135,7 @@ void TrainerConfig::validate() const {
   require(posterior_epochs >= 1 && bc_epochs >= 1 && bc_minibatch >= 1,
           "posterior_epochs, bc_epochs and bc_minibatch must be positive");
   require(eval_every >= 1 && eval_episodes >= 1 && final_episodes >= 1 &&
-              checkpoint_every >= 1 && threads >= 1,
+              checkpoint_every >= 1 && threads.count >= 0,
           "eval_every, eval_episodes, final_episodes, checkpoint_every and "
           "threads must be positive");
   require(eval_episodes <= kMaxEvaluationEpisodes &&
@@ -286,12 +286,14 @@ struct Trainer::State {
 void Trainer::State::build() {
   algo = algorithm(config.algo);
   config.policy.kind = algo.hierarchical ? "option" : "flat";
-  set_compute_threads(config.threads);
+  const int threads = config.threads.resolve();
+  set_compute_threads(1);  // updates on one thread: see nn/threads.h
   torch::manual_seed(config.seed);
   task = make_task(config.task);
   model = load_model(model_dir + "/" + task->model_file());
   collector = std::make_unique<Collector>(model, task, config.ppo.envs,
-                                          derive_seed(config.seed, kEnvStream));
+                                          derive_seed(config.seed, kEnvStream),
+                                          threads);
   policy = make_policy(collector->observation_size(), collector->action_size(),
                        config.policy);
   policy->eval();

@@ -91,8 +91,8 @@ torch::Tensor ControlLimits::clip(const torch::Tensor& actions) const {
 }
 
 Collector::Collector(ModelPtr model, std::shared_ptr<const Task> task, int envs,
-                     uint64_t seed)
-    : batch_(model, std::move(task), envs, seed),
+                     uint64_t seed, int threads)
+    : batch_(model, std::move(task), envs, seed, threads),
       limits_(*model),
       episode_return_(envs, 0.0),
       episode_length_(envs, 0) {

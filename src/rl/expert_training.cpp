@@ -111,7 +111,8 @@ ExpertState load_state(const std::string& path, const ExpertConfig& config,
 }  // namespace
 
 void ExpertConfig::validate() const {
-  if (total_steps == 0 || eval_every < 1 || eval_episodes < 1 || threads < 1) {
+  if (total_steps == 0 || eval_every < 1 || eval_episodes < 1 ||
+      threads.count < 0) {
     throw std::invalid_argument(
         "expert config: total_steps, eval_every, eval_episodes and threads "
         "must be positive");
@@ -138,15 +139,16 @@ ExpertResult train_expert(
     const ExpertConfig& config, const std::string& model_dir,
     const std::string& output_dir,
     const std::function<void(const ExpertProgress&)>& progress) {
-  set_compute_threads(config.threads);
+  const int threads = config.threads.resolve();
+  set_compute_threads(1);  // updates on one thread: see nn/threads.h
   torch::manual_seed(config.seed);
   std::filesystem::create_directories(output_dir);
 
   std::shared_ptr<const Task> task = make_task(config.task);
   ModelPtr model = load_model(model_dir + "/" + task->model_file());
   const PpoConfig& ppo_config = config.ppo;
-  Collector collector(model, task, ppo_config.envs,
-                      derive_seed(config.seed, 1));
+  Collector collector(model, task, ppo_config.envs, derive_seed(config.seed, 1),
+                      threads);
   Policy policy = make_policy(collector.observation_size(),
                               collector.action_size(), config.policy);
   Ppo ppo(policy, ppo_config);

@@ -1,12 +1,14 @@
 #include "hairl/sim/env_batch.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
 namespace hairl {
 
 EnvBatch::EnvBatch(ModelPtr model, std::shared_ptr<const Task> task, int count,
-                   uint64_t seed) {
+                   uint64_t seed, int threads)
+    : pool_(std::max(1, std::min(threads, count))) {
   if (count < 1) {
     throw std::invalid_argument(
         "an environment batch needs at least 1 "
@@ -24,7 +26,8 @@ EnvBatch::EnvBatch(ModelPtr model, std::shared_ptr<const Task> task, int count,
 }
 
 const RowMatrix& EnvBatch::reset() {
-  for (int i = 0; i < size(); ++i) observations_.row(i) = envs_[i]->reset();
+  pool_.parallel_for(
+      size(), [this](int i) { observations_.row(i) = envs_[i]->reset(); });
   return observations_;
 }
 
@@ -39,18 +42,23 @@ const BatchStep& EnvBatch::step(const Eigen::Ref<const RowMatrix>& actions) {
   for (int i = 0; i < size(); ++i) {
     envs_[i]->check_action(actions.row(i).transpose());
   }
-  for (int i = 0; i < size(); ++i) {
+  // Each environment writes its own rows only; std::vector<bool> packs its
+  // elements into shared words, so the flags are gathered afterwards.
+  std::vector<EnvStep> results(size());
+  pool_.parallel_for(size(), [&](int i) {
     Env& env = *envs_[i];
     if (env.episode_done()) env.reset();  // a batch never idles
-    const EnvStep result = env.step(actions.row(i).transpose());
-    last_.rewards[i] = result.reward;
-    last_.terminated[i] = result.terminated;
-    last_.truncated[i] = result.truncated;
-    if (result.done()) {
+    results[i] = env.step(actions.row(i).transpose());
+    last_.rewards[i] = results[i].reward;
+    if (results[i].done()) {
       last_.final_observations.row(i) = env.observation();
       env.reset();
     }
     observations_.row(i) = env.observation();
+  });
+  for (int i = 0; i < size(); ++i) {
+    last_.terminated[i] = results[i].terminated;
+    last_.truncated[i] = results[i].truncated;
   }
   return last_;
 }

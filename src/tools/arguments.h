@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "hairl/core/config.h"
+
 namespace hairl {
 
 // The whole of `value` as an integer >= `min`; throws std::invalid_argument
@@ -25,6 +27,16 @@ inline int64_t integer_argument(const std::string& flag,
         "'; expected an integer >= " + std::to_string(min));
   }
   return number;
+}
+
+// "auto" or a positive integer, for --threads.
+inline ThreadCount thread_count_argument(const std::string& flag,
+                                         const std::string& value) {
+  ThreadCount threads;
+  if (value != "auto") {
+    threads.count = static_cast<int>(integer_argument(flag, value, 1));
+  }
+  return threads;
 }
 
 }  // namespace hairl

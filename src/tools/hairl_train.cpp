@@ -3,7 +3,7 @@
 //
 //   hairl_train CONFIG.yaml OUTPUT_DIR --demos BAG [BAG...] [--algo A]
 //               [--task T] [--seed N] [--iterations N] [--demo-steps N]
-//               [--models DIR]
+//               [--threads N|auto] [--models DIR]
 //   hairl_train --resume OUTPUT_DIR [--models DIR]
 //
 // One line per iteration; SIGINT/SIGTERM stop after a checkpoint. At the end
@@ -27,7 +27,7 @@ int usage() {
   std::fprintf(stderr,
                "usage: hairl_train CONFIG.yaml OUTPUT_DIR --demos BAG [BAG...] "
                "[--algo A] [--task T] [--seed N] [--iterations N] "
-               "[--demo-steps N] [--models DIR]\n"
+               "[--demo-steps N] [--threads N|auto] [--models DIR]\n"
                "       hairl_train --resume OUTPUT_DIR [--models DIR]\n");
   return 2;
 }
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
       if (args.size() < 2) return usage();
       // The task picks its section of the config, so flags are read first.
       std::vector<std::string> bags;
-      std::string algo, task, seed, iterations, demo_steps;
+      std::string algo, task, seed, iterations, demo_steps, threads;
       for (size_t i = 2; i < args.size();) {
         const std::string& flag = args[i];
         if (flag == "--demos") {
@@ -94,6 +94,8 @@ int main(int argc, char** argv) {
           iterations = value;
         } else if (flag == "--demo-steps") {
           demo_steps = value;
+        } else if (flag == "--threads") {
+          threads = value;
         } else if (flag == "--models") {
           models = value;
         } else {
@@ -112,6 +114,9 @@ int main(int argc, char** argv) {
       }
       if (!demo_steps.empty()) {
         config.demo_steps = hairl::integer_argument("--demo-steps", demo_steps);
+      }
+      if (!threads.empty()) {
+        config.threads = hairl::thread_count_argument("--threads", threads);
       }
       if (bags.empty()) return usage();
       config.validate();

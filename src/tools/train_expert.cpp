@@ -1,10 +1,12 @@
 // train_expert: trains a PPO expert on a task's true reward.
 //
 //   train_expert CONFIG.yaml OUTPUT_DIR [--models DIR] [--seed N] [--steps N]
+//                [--threads N|auto]
 //
 // Writes OUTPUT_DIR/expert.pt (the best evaluated policy), last.pt,
 // metrics.csv and, at the end, result.yaml (the final evaluation), printing
-// one line per iteration.
+// one line per iteration. state.pt, written after every evaluation, lets a
+// stopped run go on: run the same command again.
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -18,7 +20,7 @@ namespace {
 int usage() {
   std::fprintf(stderr,
                "usage: train_expert CONFIG.yaml OUTPUT_DIR [--models DIR] "
-               "[--seed N] [--steps N]\n");
+               "[--seed N] [--steps N] [--threads N|auto]\n");
   return 2;
 }
 }  // namespace
@@ -43,6 +45,8 @@ int main(int argc, char** argv) {
         config.seed = hairl::integer_argument(args[i], args[i + 1]);
       } else if (args[i] == "--steps") {
         config.total_steps = hairl::integer_argument(args[i], args[i + 1], 1);
+      } else if (args[i] == "--threads") {
+        config.threads = hairl::thread_count_argument(args[i], args[i + 1]);
       } else {
         std::fprintf(stderr, "unknown option %s\n", args[i].c_str());
         return usage();

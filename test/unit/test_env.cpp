@@ -139,11 +139,15 @@ TEST(Env, BadActionsAreRefusedAndLeaveTheEpisodeUntouched) {
   EXPECT_EQ(env.step_index(), 1);
 }
 
-TEST(EnvBatch, EqualsSingleEnvsWithDerivedSeeds) {
+// With any thread count: each thread steps a fixed slice of environments.
+class EnvBatchThreads : public testing::TestWithParam<int> {};
+
+TEST_P(EnvBatchThreads, EqualsSingleEnvsWithDerivedSeeds) {
   auto f = test::load_task("hopper");
-  const int n = 4;
+  const int n = 5;
   const uint64_t seed = 19;
-  EnvBatch batch(f.model, f.task, n, seed);
+  EnvBatch batch(f.model, f.task, n, seed, GetParam());
+  EXPECT_EQ(batch.threads(), GetParam());
   std::vector<std::unique_ptr<Env>> singles;
   for (int i = 0; i < n; ++i) {
     singles.push_back(
@@ -175,6 +179,8 @@ TEST(EnvBatch, EqualsSingleEnvsWithDerivedSeeds) {
   }
   EXPECT_GT(episodes_ended, n);  // auto-reset was exercised
 }
+
+INSTANTIATE_TEST_SUITE_P(Threads, EnvBatchThreads, testing::Values(1, 2, 3));
 
 TEST(EnvBatch, RefusesWrongShapeBeforeSteppingAnything) {
   auto f = test::load_task("hopper");

@@ -344,8 +344,24 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   EXPECT_THROW(c.validate(), std::invalid_argument);
   EXPECT_THROW(read_trainer_config(Config::from_string("itrations: 3")),
                std::invalid_argument);
+  // threads: auto or a positive count, the message naming what came.
+  EXPECT_TRUE(read_trainer_config(Config::from_string("threads: auto"))
+                  .threads.is_auto());
+  EXPECT_EQ(
+      read_trainer_config(Config::from_string("threads: 3")).threads.count, 3);
+  for (const char* bad : {"threads: 0", "threads: many", "threads: 2.5"}) {
+    try {
+      read_trainer_config(Config::from_string(bad));
+      ADD_FAILURE() << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("expected auto or a positive"),
+                std::string::npos)
+          << e.what();
+    }
+  }
   // The YAML written into checkpoints reads back to the same config.
   TrainerConfig custom = tiny_config("hgail");
+  custom.threads.count = 3;
   const TrainerConfig again =
       read_trainer_config(Config::from_string(trainer_config_to_yaml(custom)));
   EXPECT_EQ(trainer_config_to_yaml(again), trainer_config_to_yaml(custom));
@@ -681,6 +697,22 @@ TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
   }
 }
 
+// A run's metrics rows but for the wall-clock columns (seconds,
+// steps_per_second and the phase times from column 22 on).
+std::string metrics_without_times(const std::string& run) {
+  std::string out;
+  std::istringstream lines(read_all(run + "/metrics.csv"));
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream cells(line);
+    std::string cell;
+    for (int column = 0; std::getline(cells, cell, ','); ++column) {
+      if (column != 2 && column != 3 && column < 22) out += cell + ",";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 TEST(Trainer, ResumesAKilledRunToTheSameResult) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
   const TrainerConfig config = tiny_config("hairl");
@@ -712,25 +744,35 @@ TEST(Trainer, ResumesAKilledRunToTheSameResult) {
   for (const auto& item : a) {
     EXPECT_TRUE(item.value().equal(*b.find(item.key()))) << item.key();
   }
-  // The same rows, but for the wall-clock columns.
-  auto without_times = [](const std::string& text) {
-    std::string out;
-    std::istringstream lines(text);
-    for (std::string line; std::getline(lines, line);) {
-      std::istringstream cells(line);
-      std::string cell;
-      for (int column = 0; std::getline(cells, cell, ','); ++column) {
-        if (column != 2 && column != 3 && column < 20) out += cell + ",";
-      }
-      out += "\n";
-    }
-    return out;
-  };
-  EXPECT_EQ(without_times(read_all(whole + "/metrics.csv")),
-            without_times(read_all(killed + "/metrics.csv")));
+  EXPECT_EQ(metrics_without_times(whole), metrics_without_times(killed));
   // A new run is refused where one exists.
   EXPECT_THROW(Trainer(config, demos, HAIRL_MODEL_DIR, killed),
                std::invalid_argument);
+}
+
+// One seed, one run, whatever the thread count: the environments step in
+// fixed slices and LibTorch's kernels at these sizes do not split their
+// reductions.
+TEST(Trainer, GivesTheSameRunWithAnyThreadCount) {
+  const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  TrainerConfig config = tiny_config("hairl");
+  config.ppo.envs = 4;
+  std::vector<std::string> runs;
+  std::vector<std::vector<torch::Tensor>> weights;
+  for (int threads : {1, 2, 4}) {
+    config.threads.count = threads;
+    runs.push_back(fresh_dir("threads" + std::to_string(threads)));
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR, runs.back());
+    std::atomic<bool> stop{false};
+    run_training(trainer, stop, nullptr);
+    weights.push_back(trainer.policy()->parameters());
+  }
+  for (size_t r = 1; r < runs.size(); ++r) {
+    EXPECT_EQ(metrics_without_times(runs[0]), metrics_without_times(runs[r]));
+    for (size_t i = 0; i < weights[0].size(); ++i) {
+      EXPECT_TRUE(weights[0][i].equal(weights[r][i])) << r << ", " << i;
+    }
+  }
 }
 
 // The patrol task's scripted expert, with its true sub-behaviours.

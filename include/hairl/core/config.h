@@ -17,6 +17,14 @@
 
 namespace hairl {
 
+// A thread count that may be "auto": every core this process may use.
+struct ThreadCount {
+  int count = 0;  // 0 is auto
+  bool is_auto() const { return count == 0; }
+  // The count itself, or available_cores() for auto.
+  int resolve() const;
+};
+
 class Config {
  public:
   Config();  // empty
@@ -40,6 +48,8 @@ class Config {
   void read(const std::string& key, double& value) const;
   void read(const std::string& key, std::string& value) const;
   void read(const std::string& key, std::vector<int>& value) const;
+  // "auto" or a positive integer.
+  void read(const std::string& key, ThreadCount& value) const;
 
   // Throws std::invalid_argument listing the keys of this section that
   // are not in `known`.
@@ -77,6 +87,14 @@ struct YamlWriter {
     for (size_t i = 0; i < value.size(); ++i)
       out << (i ? ", " : "") << value[i];
     out << "]\n";
+  }
+  void operator()(const char* key, ThreadCount value) {
+    out << key << ": ";
+    if (value.is_auto()) {
+      out << "auto\n";
+    } else {
+      out << value.count << "\n";
+    }
   }
   void operator()(const char* key, bool value) {
     out << key << ": " << (value ? "true" : "false") << "\n";

@@ -105,7 +105,9 @@ struct TrainerConfig {
   // Deterministic episodes of the final evaluation (result.yaml).
   int final_episodes = 20;
   int checkpoint_every = 10;
-  int threads = 1;
+  // Threads stepping the environments (the updates stay on one: see
+  // nn/threads.h); results do not depend on it.
+  ThreadCount threads;  // auto: every core
   PolicyConfig policy;
   PpoConfig ppo;
   DiscriminatorConfig discriminator;

@@ -31,8 +31,9 @@ class ControlLimits {
 
 class Collector {
  public:
+  // `threads` step the environments (EnvBatch); results do not depend on it.
   Collector(ModelPtr model, std::shared_ptr<const Task> task, int envs,
-            uint64_t seed);
+            uint64_t seed, int threads = 1);
 
   // Runs `steps` steps in every environment, sampling from `policy`. With
   // `update_normalizer` the policy's observation statistics absorb each

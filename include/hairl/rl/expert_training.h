@@ -19,7 +19,7 @@ struct ExpertConfig {
   uint64_t total_steps = 3000000;
   int eval_every = 10;     // iterations between evaluations
   int eval_episodes = 10;  // deterministic episodes per evaluation
-  int threads = 1;         // LibTorch intra-op threads
+  ThreadCount threads;  // environment threads (nn/threads.h); auto: every core
   PolicyConfig policy;
   PpoConfig ppo;
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "hairl/core/thread_pool.h"
 #include "hairl/sim/env.h"
 
 namespace hairl {
@@ -26,9 +27,11 @@ struct BatchStep {
 
 class EnvBatch {
  public:
-  // Environment i is an Env seeded derive_seed(seed, i).
+  // Environment i is an Env seeded derive_seed(seed, i). `threads` step the
+  // environments in fixed slices, each environment on its own mjData and
+  // random stream, so results do not depend on the thread count.
   EnvBatch(ModelPtr model, std::shared_ptr<const Task> task, int count,
-           uint64_t seed);
+           uint64_t seed, int threads = 1);
 
   // Resets every environment; returns the first observations.
   const RowMatrix& reset();
@@ -38,6 +41,7 @@ class EnvBatch {
 
   const RowMatrix& observations() const { return observations_; }
   int size() const { return static_cast<int>(envs_.size()); }
+  int threads() const { return pool_.threads(); }
   int observation_size() const { return envs_.front()->observation_size(); }
   int action_size() const { return envs_.front()->action_size(); }
   const Env& env(int i) const { return *envs_[i]; }
@@ -49,6 +53,7 @@ class EnvBatch {
 
  private:
   std::vector<std::unique_ptr<Env>> envs_;
+  ThreadPool pool_;
   RowMatrix observations_;
   BatchStep last_;
 };
