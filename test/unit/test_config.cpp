@@ -36,10 +36,11 @@ TEST(Config, RefusesUnknownKeysWrongTypesAndBadValues) {
               read_config(Config::from_string("options: many", "t"), policy);
             }).find("options is 'many'; expected an integer"),
             std::string::npos);
-  EXPECT_NE(message_of([&] {
-              read_config(Config::from_string("kind: tree", "t"), policy);
-            }).find("kind is 'tree'; expected 'option' or 'flat'"),
-            std::string::npos);
+  EXPECT_NE(
+      message_of([&] {
+        read_config(Config::from_string("kind: tree", "t"), policy);
+      }).find("kind is 'tree'; expected 'option', 'flat' or 'antpush_expert'"),
+      std::string::npos);
   PpoConfig ppo;
   EXPECT_NE(message_of([&] {
               read_config(Config::from_string("lr_schedule: cosine", "t"), ppo);
