@@ -53,16 +53,16 @@ double since(Clock::time_point start) {
 }
 
 const std::vector<std::string> kColumns = {
-    "iteration",          "env_steps",      "seconds",
-    "steps_per_second",   "train_return",   "eval_return",
-    "eval_std",           "demo_return",    "expert_accuracy",
-    "policy_accuracy",    "f_accuracy",     "discriminator_loss",
-    "posterior_loss",     "bc_loss",        "imitation_reward",
-    "absorbing_reward",   "loss_high",      "loss_low",
-    "loss_value",         "entropy_high",   "entropy_low",
-    "approx_kl",          "time_rollout",   "time_e_step",
-    "time_discriminator", "time_posterior", "time_ppo",
-    "time_evaluation"};
+    "iteration",          "env_steps",        "seconds",
+    "steps_per_second",   "train_return",     "eval_return",
+    "eval_std",           "demo_return",      "expert_accuracy",
+    "policy_accuracy",    "f_accuracy",       "discriminator_loss",
+    "posterior_loss",     "bc_loss",          "imitation_reward",
+    "absorbing_reward",   "loss_high",        "loss_low",
+    "loss_value",         "entropy_high",     "entropy_low",
+    "approx_kl",          "time_rollout",     "time_e_step",
+    "time_discriminator", "time_posterior",   "time_ppo",
+    "time_evaluation",    "eval_success_rate"};
 }  // namespace
 
 Algorithm algorithm(const std::string& name) {
@@ -511,11 +511,17 @@ Trainer::Report Trainer::report(int episodes) const {
       << "\nfinal_episodes: " << stats.returns.size()
       << "\nfinal_mean: " << stats.mean() << "\nfinal_std: " << stats.std()
       << "\nfinal_min: " << stats.min() << "\nfinal_max: " << stats.max();
+  if (s.task->has_goal()) {
+    out << "\nfinal_success_rate: " << stats.success_rate();
+  }
   if (!sampled.returns.empty()) {
     out << "\nsampled_options_mean: " << sampled.mean()
         << "\nsampled_options_std: " << sampled.std()
         << "\nsampled_options_min: " << sampled.min()
         << "\nsampled_options_max: " << sampled.max();
+    if (s.task->has_goal()) {
+      out << "\nsampled_options_success_rate: " << sampled.success_rate();
+    }
   }
   out << "\npolicy: " << s.files.policy << "\n";
   write_file_atomically(s.files.result, out.str());
@@ -913,6 +919,7 @@ TrainerProgress Trainer::iterate() {
     p.evaluated = true;
     p.eval_return = eval.mean();
     p.eval_std = eval.std();
+    if (s.task->has_goal()) p.eval_success_rate = eval.success_rate();
     if (p.eval_return > s.best_return) {
       s.best_return = p.eval_return;
       save_policy(s.files.best, s.config.task, *s.policy, s.env_steps);
@@ -931,7 +938,7 @@ TrainerProgress Trainer::iterate() {
               p.ppo.loss_value,     p.ppo.entropy_high,  p.ppo.entropy_low,
               p.ppo.approx_kl,      p.time_rollout,      p.time_e_step,
               p.time_discriminator, p.time_posterior,    p.time_ppo,
-              p.time_evaluation});
+              p.time_evaluation,    p.eval_success_rate});
   if (s.iteration % s.config.checkpoint_every == 0 || done()) checkpoint();
   return p;
 }

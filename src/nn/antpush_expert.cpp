@@ -123,10 +123,10 @@ GaussianParams AntPushExpertImpl::action_distribution(
   double* out = features.data_ptr<double>();
   for (int64_t b = 0; b < rows; ++b) {
     const double* row = obs + b * kAntPushObservations;
+    double waypoint[2];
+    antpush_waypoint(static_cast<int>(stage[b]), row, waypoint);
     // AntPush observations start with qpos[0:15] and qvel[0:14].
-    ant_goal_features(row, row + 15,
-                      antpush_waypoint(static_cast<int>(stage[b])),
-                      out + b * kAntGoalFeatures);
+    ant_goal_features(row, row + 15, waypoint, out + b * kAntGoalFeatures);
   }
   const torch::Tensor none = torch::zeros({rows}, torch::kLong);
   return skill_->action_distribution(skill_->normalize(features), none);

@@ -364,15 +364,23 @@ TEST(AntPush, ComposedExpertStagesAdvanceAndNeverGoBack) {
   EXPECT_EQ(stage(-8, 8, none), 2);    // start region 2
   EXPECT_EQ(stage(-3.9, 1, 0), 0);     // still in the start cell
   EXPECT_EQ(stage(-4.1, 1, 0), 1);     // in the left column
-  EXPECT_EQ(stage(-8, 6.4, 1), 1);     // not yet in line with the block
-  EXPECT_EQ(stage(-8, 6.6, 1), 2);     // pushing
-  EXPECT_EQ(stage(1.9, 8, 2), 2);      // the block is not out of the way
-  EXPECT_EQ(stage(2.1, 8, 2), 3);      // it is: to the goal
+  EXPECT_EQ(stage(-8, 7.4, 1), 1);     // not yet in line with the block
+  EXPECT_EQ(stage(-8, 7.6, 1), 2);     // pushing
+  EXPECT_EQ(stage(2.4, 8, 2), 2);      // the block is not out of the way
+  EXPECT_EQ(stage(2.6, 8, 2), 3);      // it is: to the goal
   EXPECT_EQ(stage(1.0, 9, 3), 3);      // walking up-left stays at 3
   EXPECT_EQ(stage(0.0, 13, none), 3);  // past the block's row
-  EXPECT_EQ(antpush_waypoint(0)[0], -8.0);
-  EXPECT_EQ(antpush_waypoint(3)[1], 19.0);
-  EXPECT_THROW(antpush_waypoint(4), std::invalid_argument);
+  double waypoint[2];
+  const double at[2] = {-6.0, 7.0};
+  antpush_waypoint(0, at, waypoint);
+  EXPECT_EQ(waypoint[0], -8.0);
+  EXPECT_EQ(waypoint[1], 0.0);
+  antpush_waypoint(2, at, waypoint);  // along the block's line, ahead
+  EXPECT_EQ(waypoint[0], -3.0);
+  EXPECT_EQ(waypoint[1], 8.0);
+  antpush_waypoint(3, at, waypoint);
+  EXPECT_EQ(waypoint[1], 19.0);
+  EXPECT_THROW(antpush_waypoint(4, at, waypoint), std::invalid_argument);
 }
 
 TEST(AntGoal, FeaturesDoNotDependOnTheHeading) {

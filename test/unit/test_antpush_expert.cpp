@@ -72,7 +72,11 @@ TEST(AntPushExpert, ActionsAreTheSkillsTowardEachStagesWaypoint) {
   const torch::Tensor row = obs.contiguous();
   std::vector<double> features(kAntGoalFeatures);
   const double* o = row.data_ptr<double>();
-  ant_goal_features(o, o + 15, antpush_waypoint(2), features.data());
+  double waypoint[2];
+  antpush_waypoint(2, o, waypoint);
+  EXPECT_EQ(waypoint[0], -8.0 + 3.0);  // 3 m ahead on the block's line
+  EXPECT_EQ(waypoint[1], 8.0);
+  ant_goal_features(o, o + 15, waypoint, features.data());
   const torch::Tensor f =
       torch::from_blob(features.data(), {1, kAntGoalFeatures}, torch::kDouble)
           .clone();

@@ -186,6 +186,8 @@ struct TrainerProgress {
   double train_return = NAN;  // episodes finished in this iteration's rollout
   bool evaluated = false;
   double eval_return = NAN, eval_std = NAN, best_return = NAN;
+  // Evaluated episodes that reached the goal (tasks with one: AntPush).
+  double eval_success_rate = NAN;
   double demo_return = NAN;  // the training demos' mean episode return
   // The discriminator's accuracy on the update's samples after it, and its
   // last epoch's loss (NaN in iterations it did not train, and the loss when

@@ -79,12 +79,12 @@ void ant_goal_features(const double* qpos, const double* qvel,
 // AntPush's composed expert's high level: the stage (0 walk left, 1 walk
 // up, 2 push the block right, 3 walk to the goal) for an AntPush
 // observation, never going back from `previous_stage` (any value outside
-// 0..3, such as the initial option, means none); and each stage's waypoint
-// (x, y), at which the stage's AntGoal skill walks.
+// 0..3, such as the initial option, means none); and the waypoint (x, y)
+// the stage's AntGoal skill walks to from `observation`. Throws
+// std::invalid_argument for a stage outside 0..3.
 constexpr int kAntPushStages = 4;
 int antpush_stage(const double* observation, int previous_stage);
-// Throws std::invalid_argument for a stage outside 0..3.
-const double* antpush_waypoint(int stage);
+void antpush_waypoint(int stage, const double* observation, double* waypoint);
 
 // The tasks this package knows, by name ("ant", "antgoal", "antpush",
 // "hopper", "patrol", "walker2d").

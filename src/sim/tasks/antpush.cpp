@@ -201,14 +201,18 @@ std::unique_ptr<Task> make_antpush(const TaskOptions&) {
 }
 
 namespace {
-// The composed expert's waypoints: left, up, through the block's cell (the
-// push), then the goal.
-constexpr double kWaypoints[kAntPushStages][2] = {
-    {-8.0, 0.0}, {-8.0, 8.0}, {6.0, 8.0}, {0.0, 19.0}};
+// The composed expert's stages: walk left to (-8, 0), walk up to (-8, 8),
+// push the block right by walking along y = 8 (toward a point a few metres
+// ahead: a fixed far target lets the ant drift below the block and into
+// the start room), then walk to the goal.
+constexpr double kLeft[2] = {-8.0, 0.0}, kUp[2] = {-8.0, 8.0};
+constexpr double kGoal[2] = {0.0, 19.0};
+constexpr double kPushLine = 8.0;       // the block's centre line
+constexpr double kPushLookahead = 3.0;  // metres ahead of the ant on it
 constexpr double kLeftCorridor = -4.0;  // x below: the left column
-constexpr double kTopRow = 6.5;         // y above: in line with the block
-constexpr double kPushed = 2.0;         // x above: the block is out of the way
-constexpr double kGoalRoom = 12.0;      // y above: past the block's row
+constexpr double kTopRow = 7.5;     // y above: in line with the block's centre
+constexpr double kPushed = 2.5;     // x above: the block is out of the way
+constexpr double kGoalRoom = 12.0;  // y above: past the block's row
 }  // namespace
 
 int antpush_stage(const double* observation, int previous_stage) {
@@ -226,13 +230,25 @@ int antpush_stage(const double* observation, int previous_stage) {
   return continuing ? std::max(stage, previous_stage) : stage;
 }
 
-const double* antpush_waypoint(int stage) {
-  if (stage < 0 || stage >= kAntPushStages) {
-    throw std::invalid_argument("antpush stage " + std::to_string(stage) +
-                                " does not exist; expected 0 to " +
-                                std::to_string(kAntPushStages - 1));
+void antpush_waypoint(int stage, const double* observation, double* waypoint) {
+  switch (stage) {
+    case 0:
+      std::copy(kLeft, kLeft + 2, waypoint);
+      return;
+    case 1:
+      std::copy(kUp, kUp + 2, waypoint);
+      return;
+    case 2:
+      waypoint[0] = observation[0] + kPushLookahead;
+      waypoint[1] = kPushLine;
+      return;
+    case 3:
+      std::copy(kGoal, kGoal + 2, waypoint);
+      return;
   }
-  return kWaypoints[stage];
+  throw std::invalid_argument("antpush stage " + std::to_string(stage) +
+                              " does not exist; expected 0 to " +
+                              std::to_string(kAntPushStages - 1));
 }
 
 }  // namespace hairl
