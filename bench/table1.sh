@@ -2,7 +2,7 @@
 # The paper's Table I rebuilt by hairl (not CI; many hours): H-AIRL,
 # Option-AIRL, H-GAIL, Option-GAIL, GAIL and BC on Hopper (1,000 demo steps)
 # and Walker2d (5,000), 3 seeds each, 2,000 iterations, from the shipped
-# demos; plus H-AIRL on Hopper from the H-AIRL authors' own demonstrations
+# demos (TASKS=antpush: AntPush, 10,000 demo steps, with success rates); plus H-AIRL on Hopper from the H-AIRL authors' own demonstrations
 # when ../shared/reference/hierairl/ is there.
 #
 # Every process ends with the session that started it, so the script picks
@@ -20,9 +20,9 @@ source "$(dirname "$0")/../scripts/env.sh"
 out="$repo/bench/results/table1"
 csv="$repo/bench/results/table1.csv"
 mkdir -p "$out"
-[ -f "$csv" ] || echo "task,demos,algo,seed,iterations,env_steps,seconds,demo_return,final_mean,final_std,final_min,final_max,best_eval_return" > "$csv"
+[ -f "$csv" ] || echo "task,demos,algo,seed,iterations,env_steps,seconds,demo_return,final_mean,final_std,final_min,final_max,best_eval_return,final_success_rate" > "$csv"
 tool="$ws/devel/lib/hairl/hairl_train"
-declare -A demo_steps=([hopper]=1000 [walker2d]=5000)
+declare -A demo_steps=([hopper]=1000 [walker2d]=5000 [antpush]=10000)
 
 # One run: NAME TASK ALGO SEED DEMO_BAG.
 run() {
@@ -42,7 +42,7 @@ run() {
   [ -f "$dir/result.yaml" ] || return 0  # stopped: resumes next time
   local -A r
   while IFS=': ' read -r key value; do r[$key]=$value; done < "$dir/result.yaml"
-  echo "$task,$(basename "$bag" .bag),$algo,$seed,${r[iterations]},${r[env_steps]},${r[seconds]},${r[demo_return]},${r[final_mean]},${r[final_std]},${r[final_min]},${r[final_max]},${r[best_eval_return]}" >> "$csv"
+  echo "$task,$(basename "$bag" .bag),$algo,$seed,${r[iterations]},${r[env_steps]},${r[seconds]},${r[demo_return]},${r[final_mean]},${r[final_std]},${r[final_min]},${r[final_max]},${r[best_eval_return]},${r[final_success_rate]:-}" >> "$csv"
   echo "done $name: ${r[final_mean]} +- ${r[final_std]} (demos ${r[demo_return]})"
 }
 export -f run
@@ -50,7 +50,7 @@ export -f run
 threads=$(( $(nproc) / ${PARALLEL:-2} ))
 [ "$threads" -ge 1 ] || threads=1
 export out csv tool repo threads
-export demo_steps_hopper=${demo_steps[hopper]} demo_steps_walker2d=${demo_steps[walker2d]}
+export demo_steps_hopper=${demo_steps[hopper]} demo_steps_walker2d=${demo_steps[walker2d]} demo_steps_antpush=${demo_steps[antpush]}
 
 # H-AIRL first on every task (with the reference demos), the comparison set
 # after: the figures the issue sets targets for come first.
@@ -71,5 +71,5 @@ for algo in ${ALGOS:-hairl option_airl hgail option_gail gail bc}; do
   fi
 done
 printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c \
-  'declare -A demo_steps=([hopper]=$demo_steps_hopper [walker2d]=$demo_steps_walker2d); run "$@"' _
+  'declare -A demo_steps=([hopper]=$demo_steps_hopper [walker2d]=$demo_steps_walker2d [antpush]=$demo_steps_antpush); run "$@"' _
 python3 "$repo/bench/table1_summary.py" "$csv"

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Table I from bench/results/table1.csv: final deterministic return,
 mean +- std over seeds (and its share of the demos' mean return), per task,
-demo source and algorithm (markdown)."""
+demo source and algorithm (markdown); for tasks with a goal (AntPush) the
+success rate too, mean +- std over seeds."""
 import csv
 import statistics
 import sys
@@ -10,10 +11,14 @@ from collections import defaultdict
 rows = list(csv.DictReader(open(sys.argv[1] if len(sys.argv) > 1 else
                                 "bench/results/table1.csv")))
 runs = defaultdict(list)
+successes = defaultdict(list)
 demos = defaultdict(list)
 for r in rows:
     key = (r["task"], r["demos"])
     runs[key + (r["algo"],)].append(float(r["final_mean"]))
+    if r.get("final_success_rate"):
+        successes[key + (r["algo"],)].append(
+            100 * float(r["final_success_rate"]))
     demos[key].append(float(r["demo_return"]))
 algos = ["hairl", "option_airl", "hgail", "option_gail", "gail", "airl", "bc",
          "hbc"]
@@ -34,4 +39,8 @@ for key in sorted(demos):
             cells.append(f"{mean:.1f} +- {statistics.pstdev(v):.1f} "
                          f"({100 * mean / demo:.1f} %"
                          + ("" if len(v) == 3 else f"; {len(v)} seeds") + ")")
+        s = successes.get(key + (a,), [])
+        if s:
+            spread = f" +- {statistics.pstdev(s):.1f}" if len(s) > 1 else ""
+            cells[-1] += f"; success {statistics.mean(s):.1f}{spread} %"
     print(f"| {key[0]} ({key[1]}) | {demo:.1f} | " + " | ".join(cells) + " |")

@@ -355,20 +355,24 @@ TEST(AntPush, StepsCountTimeAndTruncateAtOneThousand) {
 
 TEST(AntPush, ComposedExpertStagesAdvanceAndNeverGoBack) {
   const int none = kAntPushStages;  // the initial option
-  const auto stage = [&](double x, double y, int previous) {
-    const double obs[2] = {x, y};
-    return antpush_stage(obs, previous);
+  Scene scene("antpush");
+  // The stage of the ant at (x, y) with the block moved `block` metres right.
+  const auto stage = [&](double x, double y, int previous, double block = 0) {
+    scene.data->qpos[15] = block;
+    scene.place(x, y);
+    return antpush_stage(scene.observe().data(), previous);
   };
-  EXPECT_EQ(stage(0, 0, none), 0);     // start region 0
-  EXPECT_EQ(stage(-8, 0, none), 1);    // start region 1
-  EXPECT_EQ(stage(-8, 8, none), 2);    // start region 2
-  EXPECT_EQ(stage(-3.9, 1, 0), 0);     // still in the start cell
-  EXPECT_EQ(stage(-4.1, 1, 0), 1);     // in the left column
-  EXPECT_EQ(stage(-8, 7.4, 1), 1);     // not yet in line with the block
-  EXPECT_EQ(stage(-8, 7.6, 1), 2);     // pushing
-  EXPECT_EQ(stage(2.4, 8, 2), 2);      // the block is not out of the way
-  EXPECT_EQ(stage(2.6, 8, 2), 3);      // it is: to the goal
-  EXPECT_EQ(stage(1.0, 9, 3), 3);      // walking up-left stays at 3
+  EXPECT_EQ(stage(0, 0, none), 0);   // start region 0
+  EXPECT_EQ(stage(-8, 0, none), 1);  // start region 1
+  EXPECT_EQ(stage(-8, 8, none), 2);  // start region 2
+  EXPECT_EQ(stage(-3.9, 1, 0), 0);   // still in the start cell
+  EXPECT_EQ(stage(-4.1, 1, 0), 1);   // in the left column
+  EXPECT_EQ(stage(-8, 7.4, 1), 1);   // not yet in line with the block
+  EXPECT_EQ(stage(-8, 7.6, 1), 2);   // pushing
+  // The block, read from the view, must be 3.5 m right of its start.
+  EXPECT_EQ(stage(-2, 8, 2, 3.4), 2);
+  EXPECT_EQ(stage(-2, 8, 2, 3.6), 3);  // cleared: to the goal
+  EXPECT_EQ(stage(-3, 9, 3), 3);       // never going back
   EXPECT_EQ(stage(0.0, 13, none), 3);  // past the block's row
   double waypoint[2];
   const double at[2] = {-6.0, 7.0};

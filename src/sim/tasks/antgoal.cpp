@@ -19,7 +19,11 @@ constexpr double kGoalMin = 1.5, kGoalMax = 8.0;  // from the previous one
 constexpr double kReachRadius = 1.0;              // then the next goal
 constexpr double kHealthyReward = 0.5;
 constexpr double kControlCost = 0.05;  // AntPush's 5e-3 per 0.1 s step
-constexpr double kMinHeight = 0.3, kMaxHeight = 1.0;  // as AntPush
+// Narrower than AntPush's (0.3, 1.0): a skill trained at AntPush's own
+// bounds learned a bouncing gait that touched both (torso z 0.34 to 0.99
+// over 20 evaluation episodes at 3 M steps) and ended a third of AntPush's
+// episodes by a jump or a fall; these leave it a margin there.
+constexpr double kMinHeight = 0.38, kMaxHeight = 0.9;
 constexpr double kGoalClip = 5.0;  // the observed offset's largest length
 constexpr double kTwoPi = 6.283185307179586;
 constexpr int kIndexSlot = 0;  // userdata: goal index, then the goals

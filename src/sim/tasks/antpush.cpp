@@ -204,21 +204,42 @@ namespace {
 // The composed expert's stages: walk left to (-8, 0), walk up to (-8, 8),
 // push the block right by walking along y = 8 (toward a point a few metres
 // ahead: a fixed far target lets the ant drift below the block and into
-// the start room), then walk to the goal.
+// the start room) until the block has cleared the left part of the
+// corridor, then walk up along that part to the goal. The block, held
+// between two walls once it moves, slides slowly: pushing it only as far
+// as the ant needs shortens the longest stage.
 constexpr double kLeft[2] = {-8.0, 0.0}, kUp[2] = {-8.0, 8.0};
-constexpr double kGoal[2] = {0.0, 19.0};
-constexpr double kPushLine = 8.0;       // the block's centre line
-constexpr double kPushLookahead = 3.0;  // metres ahead of the ant on it
-constexpr double kLeftCorridor = -4.0;  // x below: the left column
-constexpr double kTopRow = 7.5;     // y above: in line with the block's centre
-constexpr double kPushed = 2.5;     // x above: the block is out of the way
-constexpr double kGoalRoom = 12.0;  // y above: past the block's row
+constexpr double kGoal[2] = {-2.2, 19.0};  // within 4 of (0, 19) on the way
+constexpr double kPushLine = 8.0;          // the block's centre line
+constexpr double kPushLookahead = 3.0;     // metres ahead of the ant on it
+constexpr double kLeftCorridor = -4.0;     // x below: the left column
+constexpr double kTopRow = 7.5;  // y above: in line with the block's centre
+constexpr double kBlockCleared = 3.5;  // block x above: the corridor's left
+constexpr double kGoalRoom = 12.0;     // y above: past the block's row
+
+// The block's x from the observation's top-down view: the centroid of its
+// channel is exact (a unit cell spread over at most 2 x 2 view cells), and
+// column c of the view is c - 2 cells of 8 m right of the ant.
+double observed_block_x(const double* observation) {
+  const double* view = observation + kAntQpos + kAntQvel;
+  double mass = 0.0, column = 0.0;
+  for (int r = 0; r < kView; ++r) {
+    for (int c = 0; c < kView; ++c) {
+      const double w = view[(r * kView + c) * kChannels + kBlocks];
+      mass += w;
+      column += c * w;
+    }
+  }
+  if (mass <= 0.0) return INFINITY;  // out of sight: far away
+  return observation[0] + (column / mass - 2.0) * kScaling;
+}
 }  // namespace
 
 int antpush_stage(const double* observation, int previous_stage) {
   const double x = observation[0], y = observation[1];
   int stage = 0;
-  if (y >= kGoalRoom || (y >= kTopRow && x >= kPushed)) {
+  if (y >= kGoalRoom ||
+      (y >= kTopRow && observed_block_x(observation) >= kBlockCleared)) {
     stage = 3;
   } else if (y >= kTopRow) {
     stage = 2;
