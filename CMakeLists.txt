@@ -53,6 +53,7 @@ add_library(hairl_core
   src/sim/tasks/antgoal.cpp
   src/sim/tasks/antpush.cpp
   src/sim/tasks/hopper.cpp
+  src/sim/tasks/maze_ant.cpp
   src/sim/tasks/patrol.cpp
   src/sim/tasks/planar_walker.cpp
   src/sim/tasks/tasks.cpp
@@ -246,6 +247,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_sim_node sim_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/ros/sim_node_realtime.test DEPENDENCIES test_sim_node)
   add_rostest(test/ros/sim_node_antpush.test DEPENDENCIES test_sim_node)
+  add_rostest(test/ros/sim_node_simtime.test DEPENDENCIES test_sim_node)
 
   add_rostest_gtest(test_record test/ros/record.test test/ros/test_record.cpp)
   target_include_directories(test_record PRIVATE ${catkin_INCLUDE_DIRS})

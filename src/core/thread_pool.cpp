@@ -12,18 +12,27 @@ ThreadPool::ThreadPool(int threads) {
     throw std::invalid_argument("a thread pool needs at least 1 thread, got " +
                                 std::to_string(threads));
   }
-  for (int slice = 1; slice < threads; ++slice) {
-    workers_.emplace_back([this, slice] { worker_loop(slice); });
+  errors_.resize(threads);
+  try {
+    for (int slice = 1; slice < threads; ++slice) {
+      workers_.emplace_back([this, slice] { worker_loop(slice); });
+    }
+  } catch (...) {
+    stop();  // the workers already started must not outlive the pool
+    throw;
   }
 }
 
-ThreadPool::~ThreadPool() {
+ThreadPool::~ThreadPool() { stop(); }
+
+void ThreadPool::stop() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
   }
   start_.notify_all();
   for (std::thread& worker : workers_) worker.join();
+  workers_.clear();
 }
 
 void ThreadPool::run_slice(int slice) {
@@ -34,8 +43,7 @@ void ThreadPool::run_slice(int slice) {
   try {
     for (int i = begin; i < end; ++i) (*work_)(i);
   } catch (...) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!error_) error_ = std::current_exception();
+    errors_[slice] = std::current_exception();  // this slice's own slot
   }
 }
 
@@ -65,20 +73,21 @@ void ThreadPool::parallel_for(int count, const std::function<void(int)>& work) {
     std::lock_guard<std::mutex> lock(mutex_);
     count_ = count;
     work_ = &work;
-    error_ = nullptr;
+    for (std::exception_ptr& error : errors_) error = nullptr;
     pending_ = static_cast<int>(workers_.size());
     ++generation_;
   }
   start_.notify_all();
   run_slice(0);
-  std::exception_ptr error;
   {
     std::unique_lock<std::mutex> lock(mutex_);
     finished_.wait(lock, [&] { return pending_ == 0; });
     work_ = nullptr;
-    error = error_;
   }
-  if (error) std::rethrow_exception(error);
+  // The first slice's error: the one a single thread would have met first.
+  for (const std::exception_ptr& error : errors_) {
+    if (error) std::rethrow_exception(error);
+  }
 }
 
 int available_cores() {

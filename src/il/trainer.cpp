@@ -136,8 +136,8 @@ void TrainerConfig::validate() const {
           "posterior_epochs, bc_epochs and bc_minibatch must be positive");
   require(eval_every >= 1 && eval_episodes >= 1 && final_episodes >= 1 &&
               checkpoint_every >= 1 && threads.count >= 0,
-          "eval_every, eval_episodes, final_episodes, checkpoint_every and "
-          "threads must be positive");
+          "eval_every, eval_episodes, final_episodes and checkpoint_every "
+          "must be positive, threads auto or positive");
   require(eval_episodes <= kMaxEvaluationEpisodes &&
               final_episodes <= kMaxEvaluationEpisodes,
           "eval_episodes and final_episodes must be at most " +

@@ -33,6 +33,23 @@
 
 namespace {
 
+// ROS_WARN_THROTTLE counts in ROS time, which stands still in lockstep under
+// /use_sim_time (the clock moves only with steps): a refused action right
+// after start would never be logged. This one counts in wall time.
+class WallThrottle {
+ public:
+  bool ready() {
+    const ros::WallTime now = ros::WallTime::now();
+    if (!last_.isZero() && (now - last_).toSec() < kPeriod) return false;
+    last_ = now;
+    return true;
+  }
+
+ private:
+  static constexpr double kPeriod = 1.0;  // seconds between warnings
+  ros::WallTime last_;
+};
+
 enum class Mode { kLockstep, kRealtime };
 
 struct Settings {
@@ -157,6 +174,9 @@ class SimNode {
   // observation message of the step (the terminal one if it ended).
   bool step_locked(const Eigen::VectorXd& action, hairl::Observation* result,
                    std::string* error) {
+    // A refused step answers with the current observation, so that a
+    // client can go on from the reply.
+    *result = last_observation_;
     if (paused_) {
       *error = "simulation is paused; call ~pause with data: false";
       return false;
@@ -180,6 +200,7 @@ class SimNode {
 
   void start_episode() {
     env_->reset();
+    held_action_.setZero();  // realtime: every episode starts at rest
     ++ticks_;  // a reset takes one tick so that stamps never repeat
     publish_state(/*force=*/true);
   }
@@ -302,7 +323,9 @@ class SimNode {
       hairl::Observation ignored;
       if (step_locked(action, &ignored, &error)) return;
     }
-    ROS_WARN_THROTTLE(1.0, "sim_node: action refused: %s", error.c_str());
+    if (action_warning_.ready()) {
+      ROS_WARN("sim_node: action refused: %s", error.c_str());
+    }
   }
 
   bool on_step(hairl::Step::Request& req, hairl::Step::Response& res) {
@@ -310,6 +333,8 @@ class SimNode {
       res.success = false;
       res.message =
           "~step is for lockstep mode; in realtime mode publish on 'action'";
+      std::lock_guard<std::mutex> lock(mutex_);
+      res.observation = last_observation_;
       return true;
     }
     const Eigen::VectorXd action = Eigen::Map<const Eigen::VectorXd>(
@@ -319,8 +344,8 @@ class SimNode {
     std::string error;
     res.success = step_locked(action, &res.observation, &error);
     res.message = res.success ? "" : error;
-    if (!res.success) {
-      ROS_WARN_THROTTLE(1.0, "sim_node: step refused: %s", error.c_str());
+    if (!res.success && step_warning_.ready()) {
+      ROS_WARN("sim_node: step refused: %s", error.c_str());
     }
     return true;
   }
@@ -386,8 +411,9 @@ class SimNode {
         std::lock_guard<std::mutex> lock(mutex_);
         hairl::Observation ignored;
         std::string error;
-        if (!step_locked(held_action_, &ignored, &error)) {
-          ROS_WARN_THROTTLE(1.0, "sim_node: %s", error.c_str());
+        if (!step_locked(held_action_, &ignored, &error) &&
+            realtime_warning_.ready()) {
+          ROS_WARN("sim_node: %s", error.c_str());
         }
       }
       if (unbounded) continue;
@@ -415,6 +441,7 @@ class SimNode {
   ros::Time current_stamp_;  // of the last observation published
   hairl::Observation last_observation_;
   ros::WallTime last_publish_;
+  WallThrottle action_warning_, step_warning_, realtime_warning_;
   ros::WallTimer resend_timer_;
   bool publish_clock_ = false;
   std::atomic<bool> paused_{false};

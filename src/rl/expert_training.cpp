@@ -35,9 +35,25 @@ struct ExpertState {
   double seconds = 0, best_return = -INFINITY;
 };
 
-std::string run_identity(const ExpertConfig& config) {
-  return config.task + ", seed " + std::to_string(config.seed) + ", " +
-         std::to_string(config.total_steps) + " steps";
+// Everything that decides the run, as YAML: the configuration but for its
+// thread count, which changes no result.
+std::string run_identity(ExpertConfig config) {
+  config.threads = ThreadCount();
+  return config_to_yaml(config) + "policy:\n" + config_to_yaml(config.policy) +
+         "ppo:\n" + config_to_yaml(config.ppo);
+}
+
+// The first line in which two identities differ, for the message.
+std::string first_difference(const std::string& stored,
+                             const std::string& wanted) {
+  std::istringstream a(stored), b(wanted);
+  std::string line_a, line_b;
+  while (std::getline(a, line_a)) {
+    if (!std::getline(b, line_b)) return "'" + line_a + "' against nothing";
+    if (line_a != line_b) return "'" + line_a + "', not '" + line_b + "'";
+  }
+  return std::getline(b, line_b) ? "nothing against '" + line_b + "'"
+                                 : "nothing";
 }
 
 void save_state(const std::string& path, const ExpertConfig& config,
@@ -77,8 +93,10 @@ ExpertState load_state(const std::string& path, const ExpertConfig& config,
     c10::IValue run;
     archive.read("run", run);
     if (run.toStringRef() != run_identity(config)) {
-      throw std::invalid_argument("it holds a run of " + run.toStringRef() +
-                                  ", not of " + run_identity(config));
+      throw std::invalid_argument(
+          "it holds a run of another configuration (" +
+          first_difference(run.toStringRef(), run_identity(config)) +
+          "); use another output folder or the run's own configuration");
     }
     torch::Tensor counters, figures, rng;
     archive.read("counters", counters);
@@ -114,8 +132,13 @@ void ExpertConfig::validate() const {
   if (total_steps == 0 || eval_every < 1 || eval_episodes < 1 ||
       threads.count < 0) {
     throw std::invalid_argument(
-        "expert config: total_steps, eval_every, eval_episodes and threads "
-        "must be positive");
+        "expert config: total_steps, eval_every and eval_episodes must be "
+        "positive, threads auto or positive");
+  }
+  if (policy.kind != "flat") {
+    throw std::invalid_argument("expert config: policy.kind is '" +
+                                policy.kind +
+                                "'; train_expert trains flat policies");
   }
   make_task(task);  // throws for an unknown task
 }
@@ -129,9 +152,9 @@ ExpertConfig read_expert_config(const Config& config) {
   config.check_keys(known);
   detail::ConfigReader reader{config};
   expert.visit(reader);
-  expert.validate();
   read_config(config.section("policy"), expert.policy);
   read_config(config.section("ppo"), expert.ppo);
+  expert.validate();
   return expert;
 }
 
@@ -139,6 +162,7 @@ ExpertResult train_expert(
     const ExpertConfig& config, const std::string& model_dir,
     const std::string& output_dir,
     const std::function<void(const ExpertProgress&)>& progress) {
+  config.validate();
   const int threads = config.threads.resolve();
   set_compute_threads(1);  // updates on one thread: see nn/threads.h
   torch::manual_seed(config.seed);

@@ -8,6 +8,16 @@
 
 namespace hairl {
 
+namespace {
+// How often MuJoCo has reset this mjData for a bad state since its last
+// mj_resetData (which zeroes the counts).
+int simulation_resets(const mjData& data) {
+  return data.warning[mjWARN_BADQPOS].number +
+         data.warning[mjWARN_BADQVEL].number +
+         data.warning[mjWARN_BADQACC].number;
+}
+}  // namespace
+
 Env::Env(ModelPtr model, std::shared_ptr<const Task> task, uint64_t seed)
     : model_(std::move(model)), task_(std::move(task)), rng_(seed) {
   task_->check_model(*model_);
@@ -71,13 +81,18 @@ EnvStep Env::step(const Eigen::Ref<const Eigen::VectorXd>& action) {
                             "): reset first");
   }
   const double before = task_->progress(*model_, *data_);
+  const int resets_before = simulation_resets(*data_);
   // Written unclipped, as gym does: the actuators' ctrlrange clamps it.
   for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = action[i];
   for (int k = 0; k < task_->frame_skip(); ++k) mj_step(model_.get(), data_);
   if (task_->needs_contact_forces()) mj_rnePostConstraint(model_.get(), data_);
 
-  const StepOutcome outcome =
+  StepOutcome outcome =
       task_->outcome(*model_, *data_, before, action.data(), dt_);
+  // MuJoCo resets mjData by itself when the state blows up (a bad qpos,
+  // qvel or qacc): the episode would go on from the model's initial state
+  // with the task's userdata zeroed. It ends there instead.
+  if (simulation_resets(*data_) != resets_before) outcome.terminated = true;
   task_->observe(*model_, *data_, observation_.data());
   ++step_;
   ++total_steps_;

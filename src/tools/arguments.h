@@ -34,7 +34,12 @@ inline ThreadCount thread_count_argument(const std::string& flag,
                                          const std::string& value) {
   ThreadCount threads;
   if (value != "auto") {
-    threads.count = static_cast<int>(integer_argument(flag, value, 1));
+    const int64_t count = integer_argument(flag, value, 1);
+    if (count > 4096) {
+      throw std::invalid_argument(flag + " is " + value +
+                                  "; expected auto or 1 to 4096");
+    }
+    threads.count = static_cast<int>(count);
   }
   return threads;
 }

@@ -8,6 +8,7 @@
 #include <hairl/Step.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/SetBool.h>
 #include <tf2_ros/buffer.h>
@@ -71,6 +72,7 @@ class SimNodeTest : public ::testing::Test {
 using Lockstep = SimNodeTest;
 using Realtime = SimNodeTest;
 using AntPushSim = SimNodeTest;
+using SimTimeLockstep = SimNodeTest;
 
 TEST_F(Lockstep, InfoDescribesTheHopper) {
   hairl::GetInfo info;
@@ -125,6 +127,14 @@ TEST_F(Lockstep, BadActionsAreRefusedAndTheNodeStillSteps) {
   EXPECT_FALSE(wrong_length.response.success);
   EXPECT_NE(wrong_length.response.message.find("expects 3"), std::string::npos)
       << wrong_length.response.message;
+  // The refusal answers with the current observation, not a zeroed one.
+  EXPECT_EQ(wrong_length.response.observation.episode,
+            reset.response.observation.episode);
+  EXPECT_GE(wrong_length.response.observation.episode, 1u);
+  EXPECT_EQ(wrong_length.response.observation.header.stamp,
+            reset.response.observation.header.stamp);
+  EXPECT_EQ(wrong_length.response.observation.observation,
+            reset.response.observation.observation);
 
   hairl::Step nan_action;
   nan_action.request.action = action_of({0.1, std::nan(""), 0.0});
@@ -334,6 +344,55 @@ TEST_F(Realtime, StepsOnItsOwnAndPublishesAMonotonicClock) {
   hairl::GetInfo info;
   ASSERT_TRUE(ros::service::call(kSim + "/get_info", info));
   EXPECT_EQ(info.response.mode, "realtime");
+}
+
+TEST_F(Realtime, TheHeldActionIsZeroAfterAnAutomaticReset) {
+  Latest<hairl::Observation> observation(nh, "observation");
+  Latest<sensor_msgs::JointState> joints(nh, "joint_states");
+  // At an unbounded rate an episode lasts milliseconds: watch every message.
+  std::atomic<double> largest_effort{0.0};
+  ros::Subscriber efforts = nh.subscribe<sensor_msgs::JointState>(
+      "joint_states", 10000, [&](const sensor_msgs::JointState::ConstPtr& m) {
+        for (double e : m->effort) {
+          if (std::abs(e) > largest_effort) largest_effort = std::abs(e);
+        }
+      });
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  ros::Publisher pub = nh.advertise<hairl::Action>("action", 10);
+  ASSERT_TRUE(wait_for([&] {
+    return pub.getNumSubscribers() > 0 && observation.count > 0 &&
+           efforts.getNumPublishers() > 0;
+  }));
+  // One action, held until the episode ends (full torque topples the
+  // hopper), then never again.
+  pub.publish(action_of({1.0, -1.0, 1.0}));
+  ASSERT_TRUE(wait_for([&] { return largest_effort > 1.0; }));
+  const uint64_t episode = observation.get()->episode;
+  ASSERT_TRUE(
+      wait_for([&] { return observation.get()->episode > episode + 2; }, 30.0));
+  for (double effort : joints.get()->effort) EXPECT_EQ(effort, 0.0);
+}
+
+TEST_F(SimTimeLockstep, ABadActionRightAfterStartIsLogged) {
+  // Under /use_sim_time the clock stands still until a step: a throttle in
+  // ROS time would swallow this warning.
+  std::atomic<bool> warned{false};
+  ros::Subscriber rosout = nh.subscribe<rosgraph_msgs::Log>(
+      "/rosout", 100, [&](const rosgraph_msgs::Log::ConstPtr& log) {
+        if (log->level == rosgraph_msgs::Log::WARN &&
+            log->msg.find("action refused") != std::string::npos) {
+          warned = true;
+        }
+      });
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  ros::Publisher pub = nh.advertise<hairl::Action>("action", 10);
+  ASSERT_TRUE(wait_for([&] {
+    return pub.getNumSubscribers() > 0 && rosout.getNumPublishers() > 0;
+  }));
+  pub.publish(action_of({0.1, 0.2}));
+  EXPECT_TRUE(wait_for([&] { return warned.load(); }, 10.0));
 }
 
 }  // namespace

@@ -409,6 +409,16 @@ TEST(AntGoal, FeaturesDoNotDependOnTheHeading) {
   for (int i = 0; i < kAntGoalFeatures; ++i) {
     EXPECT_NEAR(base[i], turned[i], 1e-12) << i;
   }
+  // The same orientation as -q, or off the unit sphere (the reset's noise):
+  // the same features.
+  std::vector<double> flipped(scene.data->qpos, scene.data->qpos + 15);
+  for (int i = 3; i < 7; ++i) flipped[i] *= -1.05;
+  std::vector<double> again(kAntGoalFeatures);
+  ant_goal_features(flipped.data(), scene.data->qvel, goal, again.data());
+  for (int i = 1; i < kAntGoalFeatures; ++i) {
+    EXPECT_NEAR(base[i], again[i], 1e-12) << i;
+  }
+  EXPECT_GT(base[1], 0.0);  // w of the heading-free orientation
   // The goal offset: (3, 1) from an unturned ant at the origin.
   EXPECT_NEAR(base[27], 3.0, 1e-12);
   EXPECT_NEAR(base[28], 1.0, 1e-12);

@@ -39,22 +39,26 @@ Composed compose() {
   return c;
 }
 
-// An AntPush observation from a resting ant placed at (x, y).
-torch::Tensor observation_at(double x, double y) {
+// The AntPush observation of the ant at rest at (x, y), the block moved
+// `block` metres right of its start.
+torch::Tensor observation_at(double x, double y, double block = 0.0) {
   test::TaskFixture f = test::load_task("antpush");
-  Env env(f.model, f.task, 0);
-  env.reset();
-  Eigen::VectorXd obs = env.observation();
-  obs[0] = x;
-  obs[1] = y;
-  return torch::from_blob(obs.data(), {1, obs.size()}, torch::kDouble).clone();
+  mjData* data = mj_makeData(f.model.get());
+  data->qpos[0] = x;
+  data->qpos[1] = y;
+  data->qpos[15] = block;
+  mj_forward(f.model.get(), data);
+  torch::Tensor obs = torch::empty({1, 107}, torch::kDouble);
+  f.task->observe(*f.model, *data, obs.data_ptr<double>());
+  mj_deleteData(data);
+  return obs;
 }
 
 TEST(AntPushExpert, OptionsAreTheScriptedStages) {
   Composed c = compose();
   const torch::Tensor obs = torch::cat(
       {observation_at(0, 0), observation_at(-8, 0), observation_at(-8, 8),
-       observation_at(3, 8), observation_at(1, 9)});
+       observation_at(-2, 8, 4.0), observation_at(1, 9)});
   const int none = c.expert->initial_option();
   const torch::Tensor prev = torch::tensor({none, none, none, none, 3});
   const PolicyAction a =
@@ -199,10 +203,20 @@ TEST(ExpertTraining, AStoppedRunResumesBitForBit) {
     train_expert(config, HAIRL_MODEL_DIR, stopped, nullptr);
     FAIL();
   } catch (const CheckpointError& e) {
-    EXPECT_NE(std::string(e.what()).find("holds a run of patrol, seed 4"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "holds a run of another configuration ('seed: 4', not "
+                  "'seed: 5')"),
               std::string::npos)
         << e.what();
   }
+  // Another thread count is the same run.
+  config.seed = 4;
+  config.threads.count = 2;
+  EXPECT_NO_THROW(train_expert(config, HAIRL_MODEL_DIR, stopped, nullptr));
+  // The composed expert's kind is not trained.
+  config.policy.kind = "antpush_expert";
+  EXPECT_THROW(train_expert(config, HAIRL_MODEL_DIR, stopped, nullptr),
+               std::invalid_argument);
 }
 
 }  // namespace

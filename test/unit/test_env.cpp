@@ -93,6 +93,28 @@ TEST(Env, TerminationEndsTheEpisode) {
   EXPECT_THROW(env.step(push), std::logic_error);
 }
 
+TEST(Env, AStateMujocoHadToResetEndsTheEpisode) {
+  // A blown-up state makes MuJoCo reset mjData to the model's initial
+  // state, which every task would take for a healthy one (and AntPush's
+  // sub-goal would go back to 0): the episode ends at that step.
+  for (const char* name : {"hopper", "antpush"}) {
+    SCOPED_TRACE(name);
+    auto f = test::load_task(name);
+    Env env(f.model, f.task, 0);
+    env.reset();
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(env.action_size());
+    EXPECT_FALSE(env.step(zero).done());
+    const_cast<mjData&>(env.data()).qvel[0] = 1e300;  // qacc goes bad
+    const EnvStep step = env.step(zero);
+    EXPECT_TRUE(step.terminated);
+    EXPECT_GT(env.data().warning[mjWARN_BADQACC].number +
+                  env.data().warning[mjWARN_BADQVEL].number,
+              0);
+    env.reset();
+    EXPECT_FALSE(env.step(zero).done());
+  }
+}
+
 TEST(Env, SameSeedSameEpisodesBitForBit) {
   auto f = test::load_task("walker2d");
   Env a(f.model, f.task, 77), b(f.model, f.task, 77), c(f.model, f.task, 78);

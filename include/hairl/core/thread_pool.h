@@ -25,13 +25,16 @@ class ThreadPool {
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
 
   // Calls work(i) for every i in [0, count), in contiguous slices, one per
-  // thread, and returns when all are done. The first exception a call
-  // throws is rethrown here (after every slice has finished).
+  // thread, and returns when all are done. A slice stops at its first
+  // exception; the lowest slice's is rethrown here, after every slice has
+  // finished (what the indices after it did then depends on the thread
+  // count: callers treat their outputs as undefined after a throw).
   void parallel_for(int count, const std::function<void(int)>& work);
 
  private:
   void worker_loop(int slice);
   void run_slice(int slice);
+  void stop();
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
@@ -41,7 +44,7 @@ class ThreadPool {
   bool stopping_ = false;
   int count_ = 0;
   const std::function<void(int)>* work_ = nullptr;
-  std::exception_ptr error_;
+  std::vector<std::exception_ptr> errors_;  // one per slice
 };
 
 // The number of cores this process may use (at least 1).

@@ -7,13 +7,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "maze_ant.h"
 #include "tasks.h"
 
 namespace hairl {
 
 namespace {
-constexpr double kPositionNoise = 0.1;            // uniform half-width on qpos
-constexpr double kVelocityNoise = 0.1;            // normal deviation on qvel
 constexpr int kGoals = 40;                        // drawn at reset, in userdata
 constexpr double kGoalMin = 1.5, kGoalMax = 8.0;  // from the previous one
 constexpr double kReachRadius = 1.0;              // then the next goal
@@ -30,10 +29,6 @@ constexpr int kIndexSlot = 0;  // userdata: goal index, then the goals
 
 const double* current_goal(const mjData& data) {
   return data.userdata + 1 + 2 * static_cast<int>(data.userdata[kIndexSlot]);
-}
-
-double distance_to(const double* xy, const double* goal) {
-  return std::hypot(xy[0] - goal[0], xy[1] - goal[1]);
 }
 
 class AntGoal : public Task {
@@ -62,12 +57,7 @@ class AntGoal : public Task {
 
   void randomize_initial_state(const mjModel& model, mjData& data,
                                Rng& rng) const override {
-    for (int i = 0; i < model.nq; ++i) {
-      data.qpos[i] += rng.uniform(-kPositionNoise, kPositionNoise);
-    }
-    for (int i = 0; i < model.nv; ++i) {
-      data.qvel[i] += rng.normal(0.0, kVelocityNoise);
-    }
+    maze_ant::randomize(data, rng);
     data.userdata[kIndexSlot] = 0;
     double x = data.qpos[0], y = data.qpos[1];
     for (int k = 0; k < kGoals; ++k) {
@@ -86,27 +76,21 @@ class AntGoal : public Task {
   }
 
   double progress(const mjModel&, const mjData& data) const override {
-    return distance_to(data.qpos, current_goal(data));
+    return maze_ant::planar_distance(data.qpos, current_goal(data));
   }
 
   StepOutcome outcome(const mjModel& model, mjData& data,
                       double distance_before, const double* action,
                       double dt) const override {
-    const double distance = distance_to(data.qpos, current_goal(data));
-    double control = 0.0;
-    for (int i = 0; i < model.nu; ++i) control += action[i] * action[i];
+    const double distance =
+        maze_ant::planar_distance(data.qpos, current_goal(data));
     StepOutcome outcome;
     outcome.reward = (distance_before - distance) / dt + kHealthyReward -
-                     kControlCost * control;
+                     kControlCost * maze_ant::action_squared(action);
     if (distance < kReachRadius && data.userdata[kIndexSlot] < kGoals - 1) {
       data.userdata[kIndexSlot] += 1;
     }
-    bool finite = true;
-    for (int i = 0; i < model.nq; ++i) finite &= std::isfinite(data.qpos[i]);
-    for (int i = 0; i < model.nv; ++i) finite &= std::isfinite(data.qvel[i]);
-    const double height = data.qpos[2];
-    outcome.terminated =
-        !finite || height <= kMinHeight || height >= kMaxHeight;
+    outcome.terminated = !maze_ant::upright(data, kMinHeight, kMaxHeight);
     return outcome;
   }
 };
@@ -114,18 +98,26 @@ class AntGoal : public Task {
 
 void ant_goal_features(const double* qpos, const double* qvel,
                        const double* goal, double* features) {
-  // The heading: the yaw of the torso's quaternion (w, x, y, z).
-  const double w = qpos[3], x = qpos[4], y = qpos[5], z = qpos[6];
+  // The torso's orientation (w, x, y, z), normalised (the reset's noise
+  // leaves it off the unit sphere), and its heading (yaw).
+  double q[4];
+  mju_copy4(q, qpos + 3);
+  mju_normalize4(q);
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
   const double yaw =
       std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
   const double c = std::cos(yaw), s = std::sin(yaw);
   const double hc = std::cos(0.5 * yaw), hs = std::sin(0.5 * yaw);
+  // The orientation without its heading, conj(q_yaw) * q, on the half of
+  // the sphere with w >= 0: q and -q are one orientation, and which one
+  // MuJoCo holds depends on how far the ant has turned in all.
+  double tilt[4] = {hc * w + hs * z, hc * x + hs * y, hc * y - hs * x,
+                    hc * z - hs * w};
+  if (tilt[0] < 0) {
+    for (double& v : tilt) v = -v;
+  }
   *features++ = qpos[2];
-  // The orientation without its heading: conj(q_yaw) * q.
-  *features++ = hc * w + hs * z;
-  *features++ = hc * x + hs * y;
-  *features++ = hc * y - hs * x;
-  *features++ = hc * z - hs * w;
+  features = std::copy(tilt, tilt + 4, features);
   features = std::copy(qpos + 7, qpos + 15, features);
   // The free joint's linear velocity is in the world frame; its angular
   // velocity is already in the torso's.
@@ -133,7 +125,7 @@ void ant_goal_features(const double* qpos, const double* qvel,
   *features++ = -s * qvel[0] + c * qvel[1];
   features = std::copy(qvel + 2, qvel + 14, features);
   double dx = goal[0] - qpos[0], dy = goal[1] - qpos[1];
-  const double length = std::hypot(dx, dy);
+  const double length = std::sqrt(dx * dx + dy * dy);
   if (length > kGoalClip) {
     dx *= kGoalClip / length;
     dy *= kGoalClip / length;

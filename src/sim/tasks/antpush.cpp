@@ -10,17 +10,18 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "maze_ant.h"
 #include "tasks.h"
 
 namespace hairl {
 
 namespace {
-constexpr int kAntQpos = 15, kAntQvel = 14;  // the ant's own dofs
-constexpr double kPositionNoise = 0.1;       // uniform half-width on qpos
-constexpr double kVelocityNoise = 0.1;       // normal deviation on qvel
-constexpr double kStartSpread = 2.0;         // around the start sub-goal
-constexpr double kSwitchRadius = 3.5;        // sub-goal reached
-constexpr double kGoalRadius = 4.0;          // final goal reached
+using maze_ant::kQpos;
+using maze_ant::kQvel;
+using maze_ant::planar_distance;
+constexpr double kStartSpread = 2.0;   // around the start sub-goal
+constexpr double kSwitchRadius = 3.5;  // sub-goal reached
+constexpr double kGoalRadius = 4.0;    // final goal reached
 constexpr double kGoalReward = 100.0;
 constexpr double kControlCost = 5e-3;
 constexpr double kMinHeight = 0.3, kMaxHeight = 1.0;
@@ -37,17 +38,13 @@ constexpr double kRobotX = 2 * kScaling, kRobotY = 1 * kScaling;
 constexpr int kView = 5, kChannels = 3;  // walls, chasms, movable blocks
 constexpr int kWalls = 0, kBlocks = 2;
 constexpr int kViewSize = kView * kView * kChannels;
-constexpr int kObservationSize = kAntQpos + kAntQvel + kViewSize + 1 + 2;
+constexpr int kObservationSize = kQpos + kQvel + kViewSize + 1 + 2;
 constexpr int kSubGoalSlot = 0, kTimeSlot = 1;  // userdata
-
-double distance_to(const double* xy, const double* goal) {
-  return std::hypot(xy[0] - goal[0], xy[1] - goal[1]);
-}
 
 // Python's x % 1.0 (fmod, then moved into [0, 1) as CPython does).
 double python_fraction(double x) {
   double fraction = std::fmod(x, 1.0);
-  if (fraction != 0.0 && fraction < 0.0) fraction += 1.0;
+  if (fraction < 0.0) fraction += 1.0;
   return fraction;
 }
 
@@ -89,9 +86,9 @@ class AntPush : public Task {
 
   void check_model(const mjModel& model) const override {
     const int block = mj_name2id(&model, mjOBJ_BODY, "movable_2_2");
-    if (block != kBlock || model.nq != kAntQpos + 2 ||
-        model.nv != kAntQvel + 2 || model.nu != 8 ||
-        model.jnt_type[0] != mjJNT_FREE || block < 0 || model.nuserdata < 2) {
+    if (block != kBlock || model.nq != kQpos + 2 || model.nv != kQvel + 2 ||
+        model.nu != maze_ant::kActions || model.jnt_type[0] != mjJNT_FREE ||
+        model.nuserdata < 2) {
       throw std::invalid_argument(
           "antpush needs the ant (a free joint first, 8 actuators) and then "
           "the body movable_2_2 on two slide joints (nq = 17, nv = 16) and "
@@ -99,7 +96,11 @@ class AntPush : public Task {
           std::to_string(model.nq) + ", nv = " + std::to_string(model.nv) +
           ", nu = " + std::to_string(model.nu) +
           ", nuserdata = " + std::to_string(model.nuserdata) +
-          (block != kBlock ? ", movable_2_2 not the last body" : ""));
+          (block < 0 ? ", no body movable_2_2"
+           : block != kBlock
+               ? ", movable_2_2 is body " + std::to_string(block) +
+                     " (expected " + std::to_string(kBlock) + ")"
+               : std::string()));
     }
   }
 
@@ -112,12 +113,7 @@ class AntPush : public Task {
   // within +-2 of it in x and y.
   void randomize_initial_state(const mjModel&, mjData& data,
                                Rng& rng) const override {
-    for (int i = 0; i < kAntQpos; ++i) {
-      data.qpos[i] += rng.uniform(-kPositionNoise, kPositionNoise);
-    }
-    for (int i = 0; i < kAntQvel; ++i) {
-      data.qvel[i] += rng.normal(0.0, kVelocityNoise);
-    }
+    maze_ant::randomize(data, rng);
     const int start = std::min(kStartGoals - 1,
                                static_cast<int>(rng.uniform(0.0, kStartGoals)));
     data.qpos[0] =
@@ -130,8 +126,8 @@ class AntPush : public Task {
 
   void observe(const mjModel&, const mjData& data,
                double* observation) const override {
-    observation = std::copy(data.qpos, data.qpos + kAntQpos, observation);
-    observation = std::copy(data.qvel, data.qvel + kAntQvel, observation);
+    observation = std::copy(data.qpos, data.qpos + kQpos, observation);
+    observation = std::copy(data.qvel, data.qvel + kQvel, observation);
     std::fill(observation, observation + kViewSize, 0.0);
     // The view reads body positions (xpos) as the Python's get_body_com
     // does: as the last physics step left them.
@@ -154,7 +150,7 @@ class AntPush : public Task {
 
   // The distance to the sub-goal the reward measures progress to.
   double progress(const mjModel&, const mjData& data) const override {
-    return distance_to(data.qpos, target(data));
+    return planar_distance(data.qpos, target(data));
   }
 
   StepOutcome outcome(const mjModel&, mjData& data, double distance_before,
@@ -162,27 +158,22 @@ class AntPush : public Task {
     const double* goal = target(data);
     int current = static_cast<int>(data.userdata[kSubGoalSlot]);
     if (current < kFinalGoal - 1 &&
-        distance_to(data.qpos, goal) < kSwitchRadius) {
+        planar_distance(data.qpos, goal) < kSwitchRadius) {
       ++current;
     }
     const bool reached =
-        distance_to(data.qpos, kSubGoals[kFinalGoal]) < kGoalRadius;
+        planar_distance(data.qpos, kSubGoals[kFinalGoal]) < kGoalRadius;
     // Summed as the Python sums it: forward reward, then control cost.
     double forward = reached ? kGoalReward : 0.0;
-    forward += distance_before - distance_to(data.qpos, goal);
-    double control = 0.0;
-    for (int i = 0; i < 8; ++i) control += action[i] * action[i];
+    forward += distance_before - planar_distance(data.qpos, goal);
     data.userdata[kSubGoalSlot] = current;
     data.userdata[kTimeSlot] += 1;
-    bool finite = true;
-    for (int i = 0; i < kAntQpos; ++i) finite &= std::isfinite(data.qpos[i]);
-    const double height = data.qpos[2];
     StepOutcome outcome;
-    outcome.reward = forward + -kControlCost * control;
+    outcome.reward = forward + -kControlCost * maze_ant::action_squared(action);
     // The Python has no finiteness check (a NaN state would run on): here
     // it ends the episode, as Ant's does.
     outcome.terminated =
-        reached || !finite || height <= kMinHeight || height >= kMaxHeight;
+        reached || !maze_ant::upright(data, kMinHeight, kMaxHeight);
     outcome.success = reached;
     return outcome;
   }
@@ -221,7 +212,7 @@ constexpr double kGoalRoom = 12.0;     // y above: past the block's row
 // channel is exact (a unit cell spread over at most 2 x 2 view cells), and
 // column c of the view is c - 2 cells of 8 m right of the ant.
 double observed_block_x(const double* observation) {
-  const double* view = observation + kAntQpos + kAntQvel;
+  const double* view = observation + kQpos + kQvel;
   double mass = 0.0, column = 0.0;
   for (int r = 0; r < kView; ++r) {
     for (int c = 0; c < kView; ++c) {
