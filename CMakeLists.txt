@@ -109,10 +109,11 @@ add_executable(hairl_demos src/tools/hairl_demos.cpp)
 target_include_directories(hairl_demos PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_demos hairl_ros)
 # The demonstration tools are on PATH once devel/setup.bash is sourced.
-set_target_properties(hairl_import hairl_demos PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS hairl_import hairl_demos
-  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+# The command-line tools (not nodes) go on PATH once the workspace is
+# sourced, so that every README command works as written; nodes stay under
+# lib/hairl for rosrun and launch files.
+set(hairl_tools hairl_import hairl_demos hairl_train hairl_evaluate
+  compose_antpush_expert)
 
 # Nodes: translation between ROS and the core, nothing more.
 add_executable(sim_node src/nodes/sim_node.cpp)
@@ -182,10 +183,24 @@ target_include_directories(sim_demo PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim_demo ${catkin_LIBRARIES})
 add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 
+set_target_properties(${hairl_tools} PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS ${hairl_tools}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+# train_expert is a tool and also a node of train_expert.launch, which
+# roslaunch finds in lib/hairl: it stays there, linked onto PATH.
+add_custom_command(TARGET train_expert POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E make_directory
+    ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_BIN_DESTINATION}
+  COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:train_expert>
+    ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_BIN_DESTINATION}/train_expert)
+install(CODE "execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink
+  \${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/train_expert
+  \${CMAKE_INSTALL_PREFIX}/${CATKIN_GLOBAL_BIN_DESTINATION}/train_expert)")
 install(TARGETS hairl_core hairl_learning hairl_ros hairl_bench_demos demo_recorder trainer_node
   sim_node policy_node hairl_bench
-  hairl_bench_options hairl_bench_policy hairl_bench_ros sim_demo train_expert compose_antpush_expert hairl_train hairl_evaluate
-  watch_episodes
+  hairl_bench_options hairl_bench_policy hairl_bench_ros sim_demo
+  train_expert watch_episodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -215,6 +230,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_antpush.cpp
     test/unit/test_env.cpp
     test/unit/test_thread_pool.cpp
+    test/unit/test_tools.cpp
     test/unit/main.cpp)
   target_link_libraries(test_sim hairl_core)
   target_compile_definitions(test_sim PRIVATE ${test_definitions})

@@ -19,20 +19,19 @@
 set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
 seed=${SEED:-0}
-bin="$ws/devel/lib/hairl"
 skill="$repo/bench/results/experts/antgoal_s$seed"
 out="$repo/bench/results/experts/antpush_s$seed"
 mkdir -p "$skill" "$out"
 
 if [ ! -f "$skill/result.yaml" ]; then
-  "$bin/train_expert" "$repo/config/expert_antgoal.yaml" "$skill" --seed "$seed" \
+  train_expert "$repo/config/expert_antgoal.yaml" "$skill" --seed "$seed" \
     >> "$skill.log" 2>&1
 fi
 echo "skill: $(tr '\n' ' ' < "$skill/result.yaml")"
 
 if [ ! -f "$out/result.yaml" ]; then
-  "$bin/compose_antpush_expert" "$skill/expert.pt" "$out/expert.pt"
-  "$bin/hairl_evaluate" "$out/expert.pt" --episodes 100 --seed 7 \
+  compose_antpush_expert "$skill/expert.pt" "$out/expert.pt"
+  hairl_evaluate "$out/expert.pt" --episodes 100 --seed 7 \
     --bag "$out/evaluation.bag" > "$out/evaluation.txt"
   tail -n 1 "$out/evaluation.txt"
   /usr/bin/python3 "$repo/bench/antpush_starts.py" "$out/evaluation.bag" \

@@ -12,7 +12,7 @@ set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-"$ws/devel/lib/hairl/hairl_train" "$repo/config/hairl.yaml" "$dir/run" \
+"$ws/devel/bin/hairl_train" "$repo/config/hairl.yaml" "$dir/run" \
   --demos "$repo/data/demos/hopper.bag" --iterations "${ITERATIONS:-60}" \
   --threads "${THREADS:-1}" > "$dir/log" 2>&1
 python3 - "$dir/run/metrics.csv" "${THREADS:-1}" <<'PY' | tee -a "$repo/bench/results/hairl_speed.txt"

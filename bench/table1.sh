@@ -21,7 +21,7 @@ out="$repo/bench/results/table1"
 csv="$repo/bench/results/table1.csv"
 mkdir -p "$out"
 [ -f "$csv" ] || echo "task,demos,algo,seed,iterations,env_steps,seconds,demo_return,final_mean,final_std,final_min,final_max,best_eval_return,final_success_rate" > "$csv"
-tool="$ws/devel/lib/hairl/hairl_train"
+tool="$ws/devel/bin/hairl_train"
 declare -A demo_steps=([hopper]=1000 [walker2d]=5000 [antpush]=10000)
 
 # One run: NAME TASK ALGO SEED DEMO_BAG.
