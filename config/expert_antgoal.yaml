@@ -14,7 +14,7 @@ policy:
   activation: tanh        # relu | tanh
   log_std: parameter      # one learned log-std vector, as usual for PPO
   log_std_init: -0.5      # std 0.6: the actions are clipped to [-1, 1]
-  log_std_min: -20.0
+  log_std_min: -1.6       # sigma >= 0.2: a free log-std collapsed to ~0.04 by 6 M steps (entropy -14), and PPO's KL per update grew to 0.13 with 62 % of samples clipped while the returns fell
   log_std_max: 2.0
 
 ppo:
@@ -29,6 +29,7 @@ ppo:
   lr_critic: 3.0e-4
   lr_schedule: linear     # linear (to 0 at the end) | constant
   max_grad_norm: 0.5
+  target_kl: 0.04         # stop an update's epochs past this KL (the same run's late updates reached 0.13)
   normalize_observations: true
   normalize_rewards: true # scale by the running std of discounted returns
   clip_actions: true      # the simulator receives actions clipped to [-1, 1]
