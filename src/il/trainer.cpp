@@ -457,6 +457,15 @@ std::unique_ptr<Trainer> Trainer::resume(const std::string& output_dir,
   auto s = std::make_unique<State>();
   s->files = RunFiles(output_dir);
   s->model_dir = model_dir;
+  if (!std::filesystem::is_directory(output_dir)) {
+    throw CheckpointError("no run in '" + output_dir +
+                          "': the folder does not exist");
+  }
+  if (!std::filesystem::exists(s->files.state)) {
+    throw CheckpointError("no run in '" + output_dir +
+                          "': it holds no state.pt (a run writes one at its "
+                          "first checkpoint)");
+  }
   const std::string payload =
       read_checked_file(s->files.state, kStateKind, kStateVersion);
   try {

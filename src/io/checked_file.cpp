@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -93,6 +94,13 @@ void write_checked_file(const std::string& path, const std::string& kind,
 
 std::string read_checked_file(const std::string& path, const std::string& kind,
                               uint32_t version) {
+  // A directory opens as a stream and fails on the first read, with a
+  // message about filebufs.
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw CheckpointError("'" + path + "' is a directory; expected a " + kind +
+                          " checkpoint file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw CheckpointError("checkpoint '" + path +

@@ -84,6 +84,11 @@ TEST_F(CheckpointTest, WrongTaskOrSizesAreNamed) {
 TEST_F(CheckpointTest, MissingTruncatedCorruptAndForeignFilesAreRefused) {
   EXPECT_NE(load_error(dir_ + "/none.pt").find("does not exist"),
             std::string::npos);
+  // A folder given as a checkpoint is named as one.
+  EXPECT_NE(load_error(dir_).find("is a directory; expected a policy "
+                                  "checkpoint file"),
+            std::string::npos)
+      << load_error(dir_);
   const std::string good = bytes();
   write(dir_ + "/truncated.pt", good.substr(0, good.size() / 2));
   EXPECT_NE(load_error(dir_ + "/truncated.pt").find("is truncated"),

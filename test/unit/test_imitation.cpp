@@ -891,8 +891,24 @@ TEST(Trainer, RefusesADamagedState) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/state.pt") << "not a state";
   EXPECT_THROW(Trainer::resume(dir, HAIRL_MODEL_DIR), CheckpointError);
-  EXPECT_THROW(Trainer::resume(fresh_dir("missing"), HAIRL_MODEL_DIR),
-               CheckpointError);
+  // A missing folder, or one without a run, says so (not "state.pt does
+  // not exist").
+  const auto resume_refusal = [](const std::string& folder) {
+    try {
+      Trainer::resume(folder, HAIRL_MODEL_DIR);
+    } catch (const CheckpointError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(
+      resume_refusal(fresh_dir("missing")).find("the folder does not exist"),
+      std::string::npos);
+  const std::string empty = fresh_dir("empty");
+  std::filesystem::create_directories(empty);
+  EXPECT_NE(
+      resume_refusal(empty).find("no run in '" + empty + "': it holds no"),
+      std::string::npos);
 }
 
 }  // namespace
