@@ -490,6 +490,17 @@ std::unique_ptr<Trainer> Trainer::resume(const std::string& output_dir,
 }
 
 bool Trainer::done() const { return s_->iteration >= s_->config.iterations; }
+
+void Trainer::set_iterations(int iterations) {
+  if (iterations < s_->iteration || iterations < 1) {
+    throw std::invalid_argument(
+        "iterations " + std::to_string(iterations) + ": the run in '" +
+        s_->files.folder + "' has done " + std::to_string(s_->iteration) +
+        "; expected at least that many (and at least 1)");
+  }
+  s_->config.iterations = iterations;
+  write_file_atomically(s_->files.config, trainer_config_to_yaml(s_->config));
+}
 const TrainerConfig& Trainer::config() const { return s_->config; }
 const RunFiles& Trainer::files() const { return s_->files; }
 int Trainer::iteration() const { return s_->iteration; }

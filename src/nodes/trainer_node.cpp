@@ -71,7 +71,9 @@ class Training {
           " (0: the config's final_episodes)");
     }
     exit_when_done_ = hairl::param(pnh, "exit_when_done", false);
-    progress_pub_ = pnh.advertise<hairl::TrainProgress>("progress", 100);
+    // Latched: `rostopic echo -n1 ~progress` after a run gets its end.
+    progress_pub_ =
+        pnh.advertise<hairl::TrainProgress>("progress", 100, /*latch=*/true);
     train_srv_ = pnh.advertiseService("train", &Training::on_train, this);
     stop_srv_ = pnh.advertiseService("stop", &Training::on_stop, this);
     evaluate_srv_ =
@@ -203,7 +205,10 @@ class Training {
       } else {
         message = "stopped at iteration " +
                   std::to_string(trainer->iteration()) +
-                  " after saving; resume with resume:=" + run_id_;
+                  " after saving; resume with ~train {output: '" + run_id_ +
+                  "', resume: true} or roslaunch hairl train.launch "
+                  "resume:=" +
+                  run_id_;
       }
       success = true;
       ROS_INFO("trainer_node: %s", message.c_str());

@@ -4,7 +4,10 @@
 //   hairl_train CONFIG.yaml OUTPUT_DIR --demos BAG [BAG...] [--algo A]
 //               [--task T] [--seed N] [--iterations N] [--demo-steps N]
 //               [--threads N|auto] [--models DIR]
-//   hairl_train --resume OUTPUT_DIR [--models DIR]
+//   hairl_train --resume OUTPUT_DIR [--iterations N] [--models DIR]
+//
+// --iterations on --resume changes the run's budget (a finished run goes
+// on); the learning-rate schedule then stretches to the new end.
 //
 // One line per iteration; SIGINT/SIGTERM stop after a checkpoint. At the end
 // the final policy is evaluated and OUTPUT_DIR/result.yaml written.
@@ -28,7 +31,8 @@ int usage() {
                "usage: hairl_train CONFIG.yaml OUTPUT_DIR --demos BAG [BAG...] "
                "[--algo A] [--task T] [--seed N] [--iterations N] "
                "[--demo-steps N] [--threads N|auto] [--models DIR]\n"
-               "       hairl_train --resume OUTPUT_DIR [--models DIR]\n");
+               "       hairl_train --resume OUTPUT_DIR [--iterations N] "
+               "[--models DIR]\n");
   return 2;
 }
 
@@ -62,13 +66,25 @@ int main(int argc, char** argv) {
   try {
     std::unique_ptr<hairl::Trainer> trainer;
     if (args.size() >= 2 && args[0] == "--resume") {
+      std::string iterations;
+      if (args.size() % 2 != 0) return usage();
       for (size_t i = 2; i + 1 < args.size(); i += 2) {
-        if (args[i] != "--models") return usage();
-        models = args[i + 1];
+        if (args[i] == "--models") {
+          models = args[i + 1];
+        } else if (args[i] == "--iterations") {
+          iterations = args[i + 1];
+        } else {
+          return usage();
+        }
       }
       trainer = hairl::Trainer::resume(args[1], models);
-      std::printf("hairl_train: resuming %s at iteration %d\n", args[1].c_str(),
-                  trainer->iteration());
+      if (!iterations.empty()) {
+        trainer->set_iterations(static_cast<int>(
+            hairl::integer_argument("--iterations", iterations, 1)));
+      }
+      std::printf("hairl_train: resuming %s at iteration %d of %d\n",
+                  args[1].c_str(), trainer->iteration(),
+                  trainer->config().iterations);
     } else {
       if (args.size() < 2) return usage();
       // The task picks its section of the config, so flags are read first.

@@ -9,6 +9,7 @@
 #include <std_srvs/Trigger.h>
 #include <sys/stat.h>
 
+#include <atomic>
 #include <fstream>
 #include <mutex>
 #include <vector>
@@ -183,7 +184,22 @@ TEST(TrainerNode, RefusesASecondRunAndStopsAfterSaving) {
   EXPECT_TRUE(last.success) << last.message;
   EXPECT_LT(last.iteration, 500);
   EXPECT_NE(last.message.find("stopped"), std::string::npos);
+  // Both ways to resume, for a service caller and a launch user.
+  EXPECT_NE(last.message.find("resume: true"), std::string::npos)
+      << last.message;
+  EXPECT_NE(last.message.find("train.launch resume:=" + run), std::string::npos)
+      << last.message;
   EXPECT_TRUE(exists(run + "/state.pt"));
+  // ~progress is latched: a subscriber that comes after the run still gets
+  // its last message.
+  ros::NodeHandle nh;
+  std::atomic<bool> got{false};
+  ros::Subscriber late = nh.subscribe<hairl::TrainProgress>(
+      "/trainer_node/progress", 1,
+      [&](const hairl::TrainProgress::ConstPtr& m) {
+        if (m->run_id == run && m->done) got = true;
+      });
+  EXPECT_TRUE(wait_for([&] { return got.load(); }, 10.0));
 }
 
 TEST(TrainerNode, ResumesARunWhoseProcessWasKilled) {

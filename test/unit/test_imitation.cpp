@@ -886,6 +886,33 @@ TEST(Trainer, StopsADivergedRunBeforeItsCheckpoint) {
   EXPECT_EQ(Trainer::resume(dir, HAIRL_MODEL_DIR)->iteration(), 2);
 }
 
+TEST(Trainer, AFinishedRunCanBeExtended) {
+  const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  TrainerConfig config = tiny_config("hairl");
+  config.iterations = 2;
+  const std::string run = fresh_dir("extended");
+  {
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR, run);
+    std::atomic<bool> stop{false};
+    run_training(trainer, stop, nullptr);
+  }
+  std::unique_ptr<Trainer> resumed = Trainer::resume(run, HAIRL_MODEL_DIR);
+  EXPECT_TRUE(resumed->done());
+  EXPECT_THROW(resumed->set_iterations(1), std::invalid_argument);
+  resumed->set_iterations(4);
+  EXPECT_FALSE(resumed->done());
+  std::atomic<bool> stop{false};
+  run_training(*resumed, stop, nullptr);
+  EXPECT_EQ(resumed->iteration(), 4);
+  std::istringstream rows(read_all(run + "/metrics.csv"));
+  int lines = 0;
+  for (std::string line; std::getline(rows, line);) ++lines;
+  EXPECT_EQ(lines, 5);  // the header and 4 iterations
+  EXPECT_NE(read_all(run + "/config.yaml").find("iterations: 4"),
+            std::string::npos);
+  EXPECT_EQ(Trainer::resume(run, HAIRL_MODEL_DIR)->config().iterations, 4);
+}
+
 TEST(Trainer, RefusesADamagedState) {
   const std::string dir = fresh_dir("damaged");
   std::filesystem::create_directories(dir);

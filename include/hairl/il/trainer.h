@@ -224,6 +224,12 @@ class Trainer {
   ~Trainer();
 
   bool done() const;
+  // Changes the run's iteration budget (a finished run can go on). Every
+  // schedule over the run (the learning rates' linear decay, the log-std
+  // bound's drop) is a fraction of the budget, so it stretches from here
+  // on: the run is then not the one a fresh run of that budget would be.
+  // Throws std::invalid_argument below the iterations already done.
+  void set_iterations(int iterations);
   // One iteration; checkpoints when due and after the last iteration.
   TrainerProgress iterate();
   // Writes the state (resumable), the current policy and the curve.
