@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -21,7 +22,8 @@ namespace {
 int usage() {
   std::fprintf(stderr,
                "usage: hairl_import INPUT.torch OUTPUT.bag [--task NAME] "
-               "[--models DIR]\n");
+               "[--models DIR] [--force]\n"
+               "  (an existing OUTPUT.bag is kept unless --force)\n");
   return 2;
 }
 
@@ -43,9 +45,15 @@ int main(int argc, char** argv) {
   if (argc < 3) return usage();
   const std::string input = argv[1], output = argv[2];
   std::string task_name, models = HAIRL_MODEL_DIR;
+  bool force = false;
   for (int i = 3; i < argc; i += 2) {
-    if (i + 1 >= argc) return usage();
     const std::string flag = argv[i];
+    if (flag == "--force") {
+      force = true;
+      --i;  // a flag without a value
+      continue;
+    }
+    if (i + 1 >= argc) return usage();
     if (flag == "--task") {
       task_name = argv[i + 1];
     } else if (flag == "--models") {
@@ -55,6 +63,10 @@ int main(int argc, char** argv) {
     }
   }
   try {
+    if (!force && std::filesystem::exists(output)) {
+      throw std::invalid_argument("'" + output +
+                                  "' exists; pass --force to replace it");
+    }
     std::ifstream in(input, std::ios::binary);
     if (!in) throw std::invalid_argument("cannot read '" + input + "'");
     const std::vector<char> bytes{std::istreambuf_iterator<char>(in), {}};
@@ -62,10 +74,11 @@ int main(int argc, char** argv) {
     try {
       value = torch::pickle_load(bytes);
     } catch (const c10::Error& e) {
-      throw std::invalid_argument("'" + input +
-                                  "' is not a torch.save pickle LibTorch can "
-                                  "read: " +
-                                  std::string(e.what()).substr(0, 200));
+      // LibTorch's message goes on with a C++ backtrace: its first line.
+      const std::string what = e.what_without_backtrace();
+      throw std::invalid_argument(
+          "'" + input + "' is not a torch.save pickle LibTorch can read (" +
+          what.substr(0, what.find('\n')) + ")");
     }
     if (!value.isList()) {
       throw std::invalid_argument("'" + input +

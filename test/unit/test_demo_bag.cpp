@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -420,6 +421,28 @@ TEST_F(DemoBagTest, ImportedReferenceDemonstrationsKeepTheirNumbers) {
   for (const auto& e : d.episodes) truncated += !e.terminated;
   EXPECT_EQ(truncated, 8);  // the eight 1000-step trajectories
   EXPECT_FALSE(d.annotated());
+  // An existing bag is kept unless --force.
+  const test::CommandResult again = test::run_command(command);
+  EXPECT_NE(again.status, 0);
+  EXPECT_NE(again.output.find("exists; pass --force to replace it"),
+            std::string::npos)
+      << again.output;
+  EXPECT_EQ(load_demo_bags({bag}, "hopper").steps(), 10959u);
+}
+
+TEST_F(DemoBagTest, ImportRefusesABadFileInOneLine) {
+  const std::string bad = path("bad.torch");
+  std::ofstream(bad) << "not a pickle";
+  const test::CommandResult run = test::run_command(
+      std::string(HAIRL_IMPORT_TOOL) + " " + bad + " " + path("out.bag") +
+      " --task hopper --models " + HAIRL_MODEL_DIR + " 2>&1");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.output.find("is not a torch.save pickle LibTorch can read"),
+            std::string::npos)
+      << run.output;
+  // One line, no LibTorch backtrace.
+  EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1)
+      << run.output;
 }
 
 }  // namespace
