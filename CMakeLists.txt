@@ -151,7 +151,8 @@ target_link_libraries(hairl_bench_ros ${catkin_LIBRARIES})
 add_dependencies(hairl_bench_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(watch_episodes src/tools/watch_episodes.cpp)
-target_include_directories(watch_episodes PRIVATE ${catkin_INCLUDE_DIRS})
+target_include_directories(watch_episodes PRIVATE ${catkin_INCLUDE_DIRS}
+  ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(watch_episodes ${catkin_LIBRARIES})
 add_dependencies(watch_episodes ${PROJECT_NAME}_generate_messages_cpp)
 
@@ -260,7 +261,8 @@ if(CATKIN_ENABLE_TESTING)
     test/ros/test_sim_node.cpp)
   target_include_directories(test_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_sim_node ${catkin_LIBRARIES})
-  add_dependencies(test_sim_node sim_node ${PROJECT_NAME}_generate_messages_cpp)
+  add_dependencies(test_sim_node sim_node watch_episodes
+    ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/ros/sim_node_realtime.test DEPENDENCIES test_sim_node)
   add_rostest(test/ros/sim_node_antpush.test DEPENDENCIES test_sim_node)
   add_rostest(test/ros/sim_node_simtime.test DEPENDENCIES test_sim_node)

@@ -8,12 +8,42 @@
 
 #include <cstdio>
 #include <set>
+#include <string>
+
+#include "hairl/ros/params.h"
+
+namespace {
+constexpr const char* kUsage =
+    "usage: rosrun hairl watch_episodes [_episodes:=N] [_timeout:=SECONDS]\n"
+    "  prints each whole episode seen on 'observation' (length, return, how\n"
+    "  it ended, the options on 'action') and exits after N of them\n"
+    "  (default 3), or with status 1 after SECONDS of wall time (120)\n";
+}  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::printf("%s", kUsage);
+      return 0;
+    }
+  }
   ros::init(argc, argv, "watch_episodes", ros::init_options::AnonymousName);
   ros::NodeHandle nh, pnh("~");
-  const int episodes = pnh.param("episodes", 3);
-  const double timeout = pnh.param("timeout", 120.0);
+  int episodes = 3;
+  double timeout = 120.0;
+  try {
+    episodes = hairl::param(pnh, "episodes", 3);
+    timeout = hairl::param(pnh, "timeout", 120.0);
+    if (episodes < 1 || timeout <= 0) {
+      throw std::invalid_argument("~episodes is " + std::to_string(episodes) +
+                                  " and ~timeout " + std::to_string(timeout) +
+                                  "; expected at least 1 and above 0");
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "watch_episodes: %s\n%s", e.what(), kUsage);
+    return 2;
+  }
   int finished = 0;
   double total = 0.0;
   uint64_t episode = 0;

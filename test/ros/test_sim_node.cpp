@@ -279,6 +279,24 @@ std::pair<int, std::string> run_sim_node(const std::string& args) {
   return {result.status, result.output};
 }
 
+TEST_F(Lockstep, WatchEpisodesRefusesBadParametersAndHelps) {
+  hairl::test::CommandResult run = hairl::test::run_command(
+      "rosrun hairl watch_episodes __name:=watch_bad _episodes:=abc 2>&1");
+  EXPECT_EQ(WEXITSTATUS(run.status), 2) << run.output;
+  EXPECT_NE(
+      run.output.find("/watch_bad/episodes is 'abc'; expected an integer"),
+      std::string::npos)
+      << run.output;
+  run = hairl::test::run_command(
+      "rosrun hairl watch_episodes __name:=watch_zero _episodes:=0 2>&1");
+  EXPECT_EQ(WEXITSTATUS(run.status), 2) << run.output;
+  run = hairl::test::run_command("rosrun hairl watch_episodes --help 2>&1");
+  EXPECT_EQ(WEXITSTATUS(run.status), 0) << run.output;
+  EXPECT_NE(run.output.find("usage: rosrun hairl watch_episodes"),
+            std::string::npos)
+      << run.output;
+}
+
 TEST_F(Lockstep, BadModelPathFailsAtStartWithMujocosError) {
   const auto [status, text] = run_sim_node("_model:=/nonexistent/robot.xml");
   EXPECT_NE(status, 0);
