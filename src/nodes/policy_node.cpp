@@ -152,14 +152,31 @@ class PolicyNode {
       std::unique_ptr<hairl::PolicyRunner> next = load(req.path);
       next->set_deterministic(runner_->deterministic());
       // A lock survives the swap when the new policy has that option.
-      if (runner_->locked_option() < next->num_options()) {
-        next->lock_option(runner_->locked_option());
+      const int locked = runner_->locked_option();
+      std::string lock;
+      if (locked >= 0 && next->num_options() > 1 &&
+          locked < next->num_options()) {
+        next->lock_option(locked);
+        lock = "; option " + std::to_string(locked) + " stays locked";
+      } else if (locked >= 0) {
+        lock = "; the lock on option " + std::to_string(locked) +
+               " is released (the new policy has " +
+               std::to_string(next->num_options()) + " option(s))";
       }
       runner_ = std::move(next);
       last_option_ = -1;
       last_action_ = hairl::Action();
+      // Watchers of the latched ~option learn of the swap at once.
+      hairl::OptionSwitch change;
+      change.header.stamp = ros::Time::now();
+      change.episode = last_episode_;
+      change.previous = -1;
+      change.option = runner_->locked_option();
+      change.locked = runner_->locked_option() >= 0;
+      option_pub_.publish(change);
+      last_locked_ = change.locked;
       res.success = true;
-      res.message = "now running " + describe(*runner_);
+      res.message = "now running " + describe(*runner_) + lock;
       ROS_INFO("policy_node: %s", res.message.c_str());
     } catch (const std::exception& e) {
       res.success = false;

@@ -6,6 +6,7 @@
 #include <hairl/Observation.h>
 #include <hairl/OptionSwitch.h>
 #include <hairl/SetOption.h>
+#include <ros/package.h>
 #include <ros/ros.h>
 #include <std_srvs/SetBool.h>
 #include <unistd.h>
@@ -157,6 +158,21 @@ TEST_F(Deploy, HotSwapLocksOptionsAndRefusesBadRequestsWhileActing) {
     std::lock_guard<std::mutex> guard(mutex_);
     EXPECT_EQ(actions_.back().option, 2);
   }
+  // Swapping to a flat policy releases the lock, says so, and ~option
+  // (latched) stops reporting it.
+  hairl::LoadCheckpoint flat;
+  flat.request.path =
+      ros::package::getPath("hairl") + "/data/experts/hopper.pt";
+  ASSERT_TRUE(ros::service::call(kPolicy + "/load_checkpoint", flat));
+  ASSERT_TRUE(flat.response.success) << flat.response.message;
+  EXPECT_NE(flat.response.message.find("the lock on option 2 is released"),
+            std::string::npos)
+      << flat.response.message;
+  EXPECT_TRUE(wait_for([&] {
+    std::lock_guard<std::mutex> guard(mutex_);
+    return !switches_.empty() && !switches_.back().locked &&
+           switches_.back().option == -1;
+  }));
   hairl::SetOption release;
   release.request.option = -1;
   ASSERT_TRUE(ros::service::call(kPolicy + "/set_option", release));
