@@ -119,27 +119,40 @@ struct BagContents {
 };
 
 BagContents read_bag(const std::string& path) {
+  // A recorder writes BAG.active and renames it to BAG when it closes it.
+  // A .active file that opens (its recorder was stopped, or it has been
+  // reindexed) is read like any bag: the loader keeps whole episodes only.
   const std::string active = ".active";
-  if (path.size() > active.size() &&
-      path.compare(path.size() - active.size(), active.size(), active) == 0) {
-    throw DemoBagError("bag '" + path +
-                       "' is an unfinished recording (.active); if its "
-                       "recorder died, try `rosbag reindex " +
-                       path + "`");
-  }
+  const bool unfinished =
+      path.size() > active.size() &&
+      path.compare(path.size() - active.size(), active.size(), active) == 0;
   rosbag::Bag bag;
   try {
     bag.open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw DemoBagError("cannot read bag '" + path + "': no such file");
+    if (!in) {
+      std::ifstream recording(path + active, std::ios::binary);
+      throw DemoBagError(
+          "cannot read bag '" + path + "': no such file" +
+          (recording ? "; '" + path + active +
+                           "' exists: a recording that did not finish. Load "
+                           "that file (after `rosbag reindex " +
+                           path + active + "` if its recorder was killed)"
+                     : std::string()));
+    }
     char magic[8] = {};
     in.read(magic, sizeof(magic));
     if (std::string(magic, sizeof(magic)) != "#ROSBAG ") {
       throw DemoBagError("'" + path + "' is not a rosbag file");
     }
-    throw DemoBagError("bag '" + path + "' is truncated or not indexed (" +
-                       e.what() + "); try `rosbag reindex " + path + "`");
+    throw DemoBagError(
+        "bag '" + path + "' is " +
+        (unfinished ? "a recording whose recorder was killed: it is not "
+                      "indexed"
+                    : "truncated or not indexed") +
+        " (" + e.what() + "); run `rosbag reindex " + path +
+        "`, then load it again");
   }
   BagContents contents;
   try {

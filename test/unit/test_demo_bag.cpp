@@ -312,11 +312,37 @@ TEST_F(DemoBagTest, BadBagsAreRefusedNamingFileAndProblem) {
   EXPECT_NE(load_error({path("garbage.bag")}).find("garbage.bag"),
             std::string::npos);
 
+  // A recording that did not finish (BAG.active): read as it is, and named
+  // when BAG itself is asked for.
   write_bag("open.bag", episode(1, 3, 1.0), true, /*close=*/false);
-  const std::string active = load_error({path("open.bag.active")});
-  EXPECT_NE(active.find("rosbag reindex"), std::string::npos) << active;
-  EXPECT_NE(load_error({path("open.bag")}).find("cannot read bag"),
-            std::string::npos);
+  EXPECT_EQ(load_demo_bags({path("open.bag.active")}, "hopper").episodes.size(),
+            1u);
+  // Reindexed (what a user does with a killed recording), it still loads:
+  // no refusal by its name.
+  const test::CommandResult reindex =
+      test::run_command("rosbag reindex " + path("open.bag.active") + " 2>&1");
+  ASSERT_EQ(reindex.status, 0) << reindex.output;
+  EXPECT_EQ(load_demo_bags({path("open.bag.active")}, "hopper").episodes.size(),
+            1u);
+  const std::string missing = load_error({path("open.bag")});
+  EXPECT_NE(missing.find("'" + path("open.bag.active") + "' exists"),
+            std::string::npos)
+      << missing;
+  // One whose recorder was killed before its index: reindex, then load.
+  {
+    write_bag("killed.bag", join({episode(1, 50, 1.0), episode(2, 50, 2.0)}));
+    std::ifstream in(path("killed.bag"), std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+    std::ofstream(path("killed.bag.active"), std::ios::binary)
+        << bytes.substr(0, bytes.size() / 2);
+  }
+  const std::string killed = load_error({path("killed.bag.active")});
+  EXPECT_NE(killed.find("whose recorder was killed"), std::string::npos)
+      << killed;
+  EXPECT_NE(killed.find("run `rosbag reindex " + path("killed.bag.active") +
+                        "`, then load it again"),
+            std::string::npos)
+      << killed;
 
   write_bag("whole.bag", join({episode(1, 50, 1.0), episode(2, 50, 2.0)}));
   std::ifstream in(path("whole.bag"), std::ios::binary);
