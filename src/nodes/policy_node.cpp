@@ -114,9 +114,12 @@ class PolicyNode {
     last_action_ = action;
     last_episode_ = obs->episode;
 
+    // Every episode start is reported, a flat policy's one option (0)
+    // included, so `rostopic echo ~option` shows something for any policy;
+    // an option policy also reports every switch.
     const bool locked = runner_->locked_option() >= 0;
-    if (has_options &&
-        (decision.option != last_option_ || locked != last_locked_)) {
+    if (obs->step == 0 || (has_options && (decision.option != last_option_ ||
+                                           locked != last_locked_))) {
       hairl::OptionSwitch change;
       change.header = obs->header;
       change.episode = obs->episode;

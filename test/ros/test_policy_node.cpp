@@ -87,6 +87,13 @@ TEST_F(Deploy, TheShippedExpertRunsWholeEpisodes) {
         return false;
       },
       60.0));
+  // ~option shows each episode start, even for a flat policy.
+  ASSERT_TRUE(wait_for(
+      [&] {
+        std::lock_guard<std::mutex> guard(mutex_);
+        return !switches_.empty();
+      },
+      30.0));
   std::lock_guard<std::mutex> lock(mutex_);
   ASSERT_GT(actions_.size(), 100u);
   for (const auto& a : actions_) {
@@ -94,6 +101,10 @@ TEST_F(Deploy, TheShippedExpertRunsWholeEpisodes) {
     EXPECT_EQ(a.option, -1);  // a flat expert has no options to report
     EXPECT_TRUE(a.option_probabilities.empty());
   }
+  // The flat policy's one option, 0, at an episode's first step.
+  EXPECT_EQ(switches_.back().option, 0);
+  EXPECT_EQ(switches_.back().previous, -1);
+  EXPECT_EQ(switches_.back().step, 0u);
   // The action stamped for an observation carries that observation's stamp.
   bool matched = false;
   for (const auto& o : observations_) {
