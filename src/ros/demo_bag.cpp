@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <unordered_map>
 
 namespace hairl {
 
@@ -103,6 +102,7 @@ namespace {
 struct TimedAction {
   ros::Time time;  // when the bag received it
   Action msg;
+  int run = 0;  // the simulator run it answers (see BagContents::runs)
 };
 
 struct Step {
@@ -110,10 +110,15 @@ struct Step {
   Observation msg;
 };
 
-// Messages of one bag, grouped by episode id.
+// Messages of one bag, grouped by simulator run and episode id. A
+// simulator's clock never goes back, and a restarted one starts again with
+// episode 1: an observation stamped before the one before it starts a new
+// run, so that two episodes with one id are never merged.
+using EpisodeKey = std::pair<int, uint64_t>;  // run, episode id
 struct BagContents {
   std::vector<DemoInfo> infos;
-  std::map<uint64_t, std::map<uint32_t, Step>> episodes;
+  std::map<EpisodeKey, std::map<uint32_t, Step>> episodes;
+  int runs = 1;
   std::vector<TimedAction> actions;  // in bag time order
   int repeats = 0;
 };
@@ -159,16 +164,24 @@ BagContents read_bag(const std::string& path) {
     rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{
                                DemoTopics::kInfo, DemoTopics::kObservation,
                                DemoTopics::kAction}));
+    ros::Time last_stamp;  // of the current run's latest observation
     for (const rosbag::MessageInstance& m : view) {
       if (auto info = m.instantiate<DemoInfo>()) {
         contents.infos.push_back(*info);
       } else if (auto obs = m.instantiate<Observation>()) {
-        auto& steps = contents.episodes[obs->episode];
+        if (obs->header.stamp < last_stamp) ++contents.runs;
+        last_stamp = obs->header.stamp;
+        auto& steps = contents.episodes[{contents.runs - 1, obs->episode}];
         if (!steps.emplace(obs->step, Step{m.getTime(), *obs}).second) {
           ++contents.repeats;  // the simulator repeated it (resend)
         }
       } else if (auto action = m.instantiate<Action>()) {
-        contents.actions.push_back({m.getTime(), *action});
+        // An action answers an observation already seen: one stamped past
+        // the current run's clock is a late answer from the run before.
+        const int run =
+            contents.runs - 1 -
+            (contents.runs > 1 && action->header.stamp > last_stamp);
+        contents.actions.push_back({m.getTime(), *action, run});
       } else {
         throw DemoBagError("bag '" + path + "': topic '" + m.getTopic() +
                            "' has type " + m.getDataType() +
@@ -235,12 +248,17 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
     // each step's action is then the one with its stamp, never one that
     // happened to be held when the next observation came in, since actions
     // and observations travel on different connections.
-    std::unordered_map<uint64_t, const Action*> by_stamp;
-    by_stamp.reserve(bag.actions.size());
+    std::map<std::pair<int, uint64_t>, const Action*> by_stamp;
     bool stamped = false;
     for (const auto& a : bag.actions) {
-      by_stamp[a.msg.header.stamp.toNSec()] = &a.msg;
+      by_stamp[{a.run, a.msg.header.stamp.toNSec()}] = &a.msg;
       stamped |= !a.msg.header.stamp.isZero();
+    }
+    if (bag.runs > 1) {
+      r.warnings.push_back("bag '" + path + "' spans " +
+                           std::to_string(bag.runs) +
+                           " simulator runs (the simulator restarted while "
+                           "recording); their episodes are kept apart");
     }
     // An unstamped controller's action for a step is the one it held when
     // the next observation was recorded.
@@ -250,9 +268,13 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
           [](const ros::Time& t, const TimedAction& a) { return t < a.time; });
       return it == bag.actions.begin() ? nullptr : &std::prev(it)->msg;
     };
-    for (const auto& [id, steps] : bag.episodes) {
-      const std::string where =
-          "bag '" + path + "', episode " + std::to_string(id);
+    for (const auto& [key, steps] : bag.episodes) {
+      const auto [run, id] = key;
+      // Episodes of a later simulator run are named with their run.
+      const std::string name =
+          std::to_string(id) +
+          (run > 0 ? " of simulator run " + std::to_string(run + 1) : "");
+      const std::string where = "bag '" + path + "', episode " + name;
       const Step& last = steps.rbegin()->second;
       if (!last.msg.terminated && !last.msg.truncated) {
         ++r.incomplete_dropped;
@@ -268,7 +290,8 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
         continue;
       }
       DemoEpisode episode;
-      episode.source = path + "#" + std::to_string(id);
+      episode.source = path + "#" + std::to_string(id) +
+                       (run > 0 ? "@" + std::to_string(run + 1) : "");
       episode.terminated = last.msg.terminated;
       episode.observations.resize(length, demos.observation_size);
       episode.actions.resize(length, demos.action_size);
@@ -289,7 +312,7 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
         check_finite(step.msg.observation, at + ": the observation");
         // A stamped step without its action lost it; an older action must
         // not stand in for it.
-        const auto found = by_stamp.find(step.msg.header.stamp.toNSec());
+        const auto found = by_stamp.find({run, step.msg.header.stamp.toNSec()});
         const Action* action = !stamped                  ? held_at(next.time)
                                : found != by_stamp.end() ? found->second
                                                          : nullptr;

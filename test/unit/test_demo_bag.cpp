@@ -305,6 +305,26 @@ TEST_F(DemoBagTest, ARecordingHoldsOnlyTheActionsOfEpisodesUnderWay) {
   recording.close();
 }
 
+// A simulator restarted mid-recording starts its clock and its episode ids
+// again: its episode 1 is not the first run's episode 1.
+TEST_F(DemoBagTest, ASimulatorRestartDoesNotMergeEpisodes) {
+  std::vector<Entry> second = episode(1, 5, 1.0);
+  for (Entry& e : second) e.time += 10.0;  // recorded later, same stamps
+  write_bag("restart.bag", join({episode(1, 3, 1.0), second}));
+  DemoLoadReport report;
+  const Demonstrations d =
+      load_demo_bags({path("restart.bag")}, "hopper", &report);
+  ASSERT_EQ(d.episodes.size(), 2u);
+  EXPECT_EQ(d.episodes[0].length(), 3);
+  EXPECT_EQ(d.episodes[1].length(), 5);
+  // Each step keeps its own run's action.
+  EXPECT_EQ(d.episodes[1].actions(4, 0), -(1000.0 + 4));
+  EXPECT_NE(d.episodes[1].source.find("@2"), std::string::npos);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("spans 2 simulator runs"),
+            std::string::npos);
+}
+
 TEST_F(DemoBagTest, BadBagsAreRefusedNamingFileAndProblem) {
   EXPECT_NE(load_error({path("missing.bag")}).find("cannot read bag"),
             std::string::npos);
