@@ -16,27 +16,7 @@ namespace {
 
 constexpr int kView = 29;  // the view's offset in the observation
 
-struct Scene {
-  explicit Scene(const std::string& name) : fixture(test::load_task(name)) {
-    data = mj_makeData(fixture.model.get());
-    mj_forward(fixture.model.get(), data);
-  }
-  ~Scene() { mj_deleteData(data); }
-  const Task& task() const { return *fixture.task; }
-  const mjModel& model() const { return *fixture.model; }
-  void place(double x, double y) {
-    data->qpos[0] = x;
-    data->qpos[1] = y;
-    mj_forward(fixture.model.get(), data);
-  }
-  std::vector<double> observe() const {
-    std::vector<double> obs(task().observation_size(model()));
-    task().observe(model(), *data, obs.data());
-    return obs;
-  }
-  test::TaskFixture fixture;
-  mjData* data;
-};
+using test::Scene;
 
 double view(const std::vector<double>& obs, int row, int col, int channel) {
   return obs[kView + (row * 5 + col) * 3 + channel];

@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "hairl/sim/env.h"
 
@@ -35,5 +36,42 @@ inline TaskFixture load_task(const std::string& name) {
   f.model = load_model(model_path(f.task->model_file()));
   return f;
 }
+
+// A task with its own mjData whose state a test sets by hand, for checking
+// observations, rewards and terminations on chosen states.
+struct Scene {
+  explicit Scene(const std::string& name) : fixture(load_task(name)) {
+    data = mj_makeData(fixture.model.get());
+    mj_forward(fixture.model.get(), data);
+  }
+  ~Scene() { mj_deleteData(data); }
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+  const Task& task() const { return *fixture.task; }
+  const mjModel& model() const { return *fixture.model; }
+  // The base moved to (x, y) (a free joint's or the first two qpos), with
+  // the positions it implies recomputed.
+  void place(double x, double y) {
+    data->qpos[0] = x;
+    data->qpos[1] = y;
+    mj_forward(fixture.model.get(), data);
+  }
+  std::vector<double> observe() const {
+    std::vector<double> obs(task().observation_size(model()));
+    task().observe(model(), *data, obs.data());
+    return obs;
+  }
+  // Whether a zero action from this state ends the episode (the reward's
+  // progress measured from here, so only the termination matters).
+  bool terminated(double dt) const {
+    const std::vector<double> zero(model().nu, 0.0);
+    return task()
+        .outcome(model(), *data, task().progress(model(), *data), zero.data(),
+                 dt)
+        .terminated;
+  }
+  TaskFixture fixture;
+  mjData* data;
+};
 
 }  // namespace hairl::test

@@ -10,25 +10,7 @@
 namespace hairl {
 namespace {
 
-// A task with its own mjData whose state the test sets by hand.
-struct Scene {
-  explicit Scene(const std::string& name) : fixture(test::load_task(name)) {
-    data = mj_makeData(fixture.model.get());
-    mj_forward(fixture.model.get(), data);
-  }
-  ~Scene() { mj_deleteData(data); }
-  const Task& task() const { return *fixture.task; }
-  const mjModel& model() const { return *fixture.model; }
-  bool terminated() const {
-    const std::vector<double> zero(model().nu, 0.0);
-    return task()
-        .outcome(model(), *data, task().progress(model(), *data), zero.data(),
-                 0.008)
-        .terminated;
-  }
-  test::TaskFixture fixture;
-  mjData* data;
-};
+using test::Scene;
 
 TEST(Tasks, RegistryNamesKnownTasksAndRefusesOthers) {
   EXPECT_EQ(task_names(),
@@ -82,40 +64,40 @@ TEST(Hopper, RewardIsForwardSpeedPlusAliveMinusControlCost) {
 
 TEST(Hopper, TerminatesOnHeightAngleAndLargeState) {
   Scene s("hopper");
-  EXPECT_FALSE(s.terminated());  // the initial pose: z 1.25, upright
-  s.data->qpos[1] = 0.7;         // z must be > 0.7
-  EXPECT_TRUE(s.terminated());
+  EXPECT_FALSE(s.terminated(0.008));  // the initial pose: z 1.25, upright
+  s.data->qpos[1] = 0.7;              // z must be > 0.7
+  EXPECT_TRUE(s.terminated(0.008));
   s.data->qpos[1] = 0.71;
-  EXPECT_FALSE(s.terminated());
+  EXPECT_FALSE(s.terminated(0.008));
   s.data->qpos[2] = 0.2;  // |angle| must be < 0.2
-  EXPECT_TRUE(s.terminated());
+  EXPECT_TRUE(s.terminated(0.008));
   s.data->qpos[2] = -0.19;
-  EXPECT_FALSE(s.terminated());
+  EXPECT_FALSE(s.terminated(0.008));
   s.data->qvel[0] = 100.0;  // every velocity within +-100, x's too
-  EXPECT_TRUE(s.terminated());
+  EXPECT_TRUE(s.terminated(0.008));
   s.data->qvel[0] = 0.0;
   s.data->qpos[0] = 500.0;  // but x position is free
-  EXPECT_FALSE(s.terminated());
+  EXPECT_FALSE(s.terminated(0.008));
   s.data->qpos[4] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_TRUE(s.terminated());
+  EXPECT_TRUE(s.terminated(0.008));
 }
 
 TEST(Walker2d, TerminatesOutsideHeightAndAngleRanges) {
   Scene s("walker2d");
   ASSERT_EQ(s.task().observation_size(s.model()), 17);
-  EXPECT_FALSE(s.terminated());
+  EXPECT_FALSE(s.terminated(0.008));
   s.data->qpos[1] = 0.8;
-  EXPECT_TRUE(s.terminated());
+  EXPECT_TRUE(s.terminated(0.008));
   s.data->qpos[1] = 2.0;
-  EXPECT_TRUE(s.terminated());
+  EXPECT_TRUE(s.terminated(0.008));
   s.data->qpos[1] = 1.99;
-  EXPECT_FALSE(s.terminated());
+  EXPECT_FALSE(s.terminated(0.008));
   s.data->qpos[2] = 1.0;
-  EXPECT_TRUE(s.terminated());
+  EXPECT_TRUE(s.terminated(0.008));
   s.data->qpos[2] = -0.99;
-  EXPECT_FALSE(s.terminated());
+  EXPECT_FALSE(s.terminated(0.008));
   s.data->qvel[3] = 1000.0;  // walker2d has no state bound
-  EXPECT_FALSE(s.terminated());
+  EXPECT_FALSE(s.terminated(0.008));
 }
 
 TEST(Walker2d, RewardUsesItsOwnActionDimension) {
@@ -141,14 +123,14 @@ TEST(Ant, ObservationRewardAndTermination) {
       s.task().outcome(s.model(), *s.data, 0.0, action, 0.05);
   EXPECT_NEAR(out.reward, 0.1 / 0.05 + 1.0 - 0.5 * 2.0, 1e-12);
   s.data->qpos[2] = 0.2;  // inclusive range [0.2, 1.0]
-  EXPECT_FALSE(s.terminated());
+  EXPECT_FALSE(s.terminated(0.008));
   s.data->qpos[2] = 0.19;
-  EXPECT_TRUE(s.terminated());
+  EXPECT_TRUE(s.terminated(0.008));
   s.data->qpos[2] = 1.01;
-  EXPECT_TRUE(s.terminated());
+  EXPECT_TRUE(s.terminated(0.008));
   s.data->qpos[2] = 0.5;
   s.data->qvel[7] = std::numeric_limits<double>::infinity();
-  EXPECT_TRUE(s.terminated());
+  EXPECT_TRUE(s.terminated(0.008));
 }
 
 TEST(Ant, ContactForcesExtendTheObservationAndCost) {
