@@ -8,7 +8,7 @@ each episode to the start region nearest its first observation's (x, y)
 (the reset places the ant within +-2 of (0, 0), (-8, 0) or (-8, 8)), counts
 an episode as a success when its last reward holds the goal's +100 (no
 other step earns more than a few units), and prints and optionally writes
-the figures, overall and per region. With option labels in the bag (the
+the figures, overall and per region (whole episodes only). With option labels in the bag (the
 composed expert's stages) it also counts the steps per option.
 """
 import collections
@@ -40,6 +40,8 @@ def main():
     rows = []
     for steps in by_id.values():
         first, last = steps[0], steps[-1]
+        if not (last.terminated or last.truncated):
+            continue  # the recording stopped mid-episode: not a whole one
         x, y = first.observation[0], first.observation[1]
         region = min(STARTS, key=lambda k: math.hypot(x - STARTS[k][0],
                                                       y - STARTS[k][1]))
