@@ -1,30 +1,42 @@
 #!/usr/bin/env bash
-# H-AIRL's speed on Hopper (not CI): ITERATIONS (default 60) iterations of
-# the default config from the shipped demos, alone on the machine, then the
-# time per iteration split by phase (rollout, E-step, discriminator,
-# posterior, PPO, evaluation), env steps/s and the projected time of the
-# paper's 2,000 iterations x 4,096 steps (target: <= 60 minutes). Appends
-# one line to bench/results/hairl_speed.txt.
+# H-AIRL's speed on Hopper (not CI): for each thread count in THREADS
+# (default "1 2": the environments' threads, see config/hairl.yaml),
+# ITERATIONS (default 60) iterations of the default config from the shipped
+# demos, alone on the machine; then the time per iteration split by phase
+# (rollout, E-step, discriminator, posterior, PPO, evaluation), env
+# steps/s, the projected time of the paper's 2,000 iterations x 4,096 steps
+# (target: <= 60 minutes), and each count's speed-up over the first, in one
+# run (this VM is noisy: compare ratios, not absolute times). Appends to
+# bench/results/hairl_speed.txt.
 #
 #   bash bench/hairl_speed.sh
-#   THREADS=2 ITERATIONS=100 bash bench/hairl_speed.sh
+#   THREADS="1 2 4" ITERATIONS=100 bash bench/hairl_speed.sh
 set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-"$ws/devel/bin/hairl_train" "$repo/config/hairl.yaml" "$dir/run" \
-  --demos "$repo/data/demos/hopper.bag" --iterations "${ITERATIONS:-60}" \
-  --threads "${THREADS:-1}" > "$dir/log" 2>&1
-python3 - "$dir/run/metrics.csv" "${THREADS:-1}" <<'PY' | tee -a "$repo/bench/results/hairl_speed.txt"
+for threads in ${THREADS:-1 2}; do
+  hairl_train "$repo/config/hairl.yaml" "$dir/run_$threads" \
+    --demos "$repo/data/demos/hopper.bag" --iterations "${ITERATIONS:-60}" \
+    --threads "$threads" > "$dir/log_$threads" 2>&1
+done
+python3 - "$dir" ${THREADS:-1 2} <<'PY' | tee -a "$repo/bench/results/hairl_speed.txt"
 import csv, sys, datetime
-rows = list(csv.DictReader(open(sys.argv[1])))
 phases = ["rollout", "e_step", "discriminator", "posterior", "ppo", "evaluation"]
-mean = {p: sum(float(r["time_" + p]) for r in rows) / len(rows) for p in phases}
-last = rows[-1]
-per_iteration = float(last["seconds"]) / len(rows)
-print(f"{datetime.datetime.utcnow():%Y-%m-%dT%H:%MZ} hairl hopper, {len(rows)} iterations, "
-      f"{sys.argv[2]} thread(s): {per_iteration:.3f} s/iteration "
-      f"({float(last['steps_per_second']):.0f} env steps/s) = "
-      + ", ".join(f"{p} {mean[p]:.3f}" for p in phases)
-      + f"; 2,000 iterations: {2000 * per_iteration / 60:.1f} min (target <= 60)")
+first = None
+for threads in sys.argv[2:]:
+    rows = list(csv.DictReader(open(f"{sys.argv[1]}/run_{threads}/metrics.csv")))
+    mean = {p: sum(float(r["time_" + p]) for r in rows) / len(rows) for p in phases}
+    per_iteration = float(rows[-1]["seconds"]) / len(rows)
+    line = (f"{datetime.datetime.utcnow():%Y-%m-%dT%H:%MZ} hairl hopper, {len(rows)} iterations, "
+            f"{threads} thread(s): {per_iteration:.3f} s/iteration "
+            f"({float(rows[-1]['steps_per_second']):.0f} env steps/s) = "
+            + ", ".join(f"{p} {mean[p]:.3f}" for p in phases)
+            + f"; 2,000 iterations: {2000 * per_iteration / 60:.1f} min (target <= 60)")
+    if first is None:
+        first = (per_iteration, mean["rollout"])
+    else:
+        line += (f"; speed-up over {sys.argv[2]} thread(s): iteration "
+                 f"{first[0] / per_iteration:.2f} x, rollout {first[1] / mean['rollout']:.2f} x")
+    print(line)
 PY
