@@ -10,12 +10,17 @@
 #     per start region (bench/antpush_starts.py) into
 #     bench/results/experts/antpush_sSEED/;
 #  3. with SHIP=1: data/experts/antpush.pt, and data/demos/antpush.bag
-#     recorded through record.launch (EPISODES whole episodes, at least
-#     10,000 steps), its figures in bench/results/experts/antpush_demos.txt.
+#     recorded through record.launch (EPISODES whole episodes, 34 by
+#     default: about 11,500 steps, at least the 10,000 the reference uses),
+#     BZ2-compressed, its figures in bench/results/experts/antpush_demos.txt.
+#
+# The skill kept is the best of its AntGoal evaluations; that is not the
+# best for AntPush (seed 2: 99 % success at 1.64 M steps, 66 % at 4.1 M),
+# so what shipped was chosen by AntPush evaluations (bench/results/README.md).
 #
 #   bash bench/antpush_expert.sh                # seed 0
 #   SEED=1 bash bench/antpush_expert.sh
-#   SHIP=1 EPISODES=60 bash bench/antpush_expert.sh
+#   SHIP=1 EPISODES=34 bash bench/antpush_expert.sh
 set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
 seed=${SEED:-0}
@@ -46,7 +51,8 @@ if [ "${SHIP:-0}" = 1 ]; then
   bag="$repo/data/demos/antpush.bag"
   rm -f "$bag"
   roslaunch hairl record.launch task:=antpush \
-    episodes:="${EPISODES:-60}" bag:="$bag" seed:="$seed" > "$out/record.log" 2>&1
+    episodes:="${EPISODES:-34}" bag:="$bag" seed:=0 > "$out/record.log" 2>&1
+  rosbag compress --bz2 -q "$bag" > /dev/null && rm -f "${bag%.bag}.orig.bag"
   /usr/bin/python3 "$repo/bench/antpush_starts.py" "$bag" \
     | tee "$repo/bench/results/experts/antpush_demos.txt"
 fi
