@@ -55,7 +55,7 @@ class AntGoal : public Task {
     return kAntGoalFeatures;
   }
 
-  void randomize_initial_state(const mjModel& model, mjData& data,
+  void randomize_initial_state(const mjModel&, mjData& data,
                                Rng& rng) const override {
     maze_ant::randomize(data, rng);
     data.userdata[kIndexSlot] = 0;
@@ -79,9 +79,8 @@ class AntGoal : public Task {
     return maze_ant::planar_distance(data.qpos, current_goal(data));
   }
 
-  StepOutcome outcome(const mjModel& model, mjData& data,
-                      double distance_before, const double* action,
-                      double dt) const override {
+  StepOutcome outcome(const mjModel&, mjData& data, double distance_before,
+                      const double* action, double dt) const override {
     const double distance =
         maze_ant::planar_distance(data.qpos, current_goal(data));
     StepOutcome outcome;
