@@ -26,7 +26,9 @@ TEST(ThreadPool, CallsEveryIndexOnceInFixedSlices) {
       // Contiguous slices: an index runs on the thread of its neighbour or
       // starts a new slice; the first slice, never empty when there are
       // at least as many indices as threads, is the caller's.
-      if (count >= threads) EXPECT_EQ(by[0], std::this_thread::get_id());
+      if (count >= threads) {
+        EXPECT_EQ(by[0], std::this_thread::get_id());
+      }
       int changes = 0;
       for (int i = 1; i < count; ++i) changes += by[i] != by[i - 1];
       EXPECT_LE(changes, threads - 1);
