@@ -110,14 +110,11 @@ int ThreadCount::resolve() const {
   return is_auto() ? available_cores() : count;
 }
 
-void Config::read(const std::string& key, ThreadCount& value) const {
-  if (!has(key)) return;
-  std::string text;
-  read_scalar(*this, impl_->node, key, text, "auto or a positive integer");
-  if (text == "auto") {
-    value.count = 0;
-    return;
-  }
+ThreadCount ThreadCount::parse(const std::string& text,
+                               const std::string& what) {
+  constexpr int kMost = 4096;
+  ThreadCount threads;
+  if (text == "auto") return threads;
   size_t used = 0;
   int number = 0;
   try {
@@ -125,11 +122,21 @@ void Config::read(const std::string& key, ThreadCount& value) const {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != text.size() || number < 1) {
-    throw std::invalid_argument(origin() + ": " + key + " is '" + text +
-                                "'; expected auto or a positive integer");
+  if (used == 0 || used != text.size() || number < 1 || number > kMost) {
+    throw std::invalid_argument(
+        what + " is '" + text +
+        "'; expected auto or a positive integer up to " +
+        std::to_string(kMost));
   }
-  value.count = number;
+  threads.count = number;
+  return threads;
+}
+
+void Config::read(const std::string& key, ThreadCount& value) const {
+  if (!has(key)) return;
+  std::string text;
+  read_scalar(*this, impl_->node, key, text, "auto or a positive integer");
+  value = ThreadCount::parse(text, origin() + ": " + key);
 }
 
 void Config::read(const std::string& key, std::vector<int>& value) const {

@@ -6,8 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "hairl/core/config.h"
-
 namespace hairl {
 
 // The whole of `value` as an integer >= `min`; throws std::invalid_argument
@@ -27,21 +25,6 @@ inline int64_t integer_argument(const std::string& flag,
         "'; expected an integer >= " + std::to_string(min));
   }
   return number;
-}
-
-// "auto" or a positive integer, for --threads.
-inline ThreadCount thread_count_argument(const std::string& flag,
-                                         const std::string& value) {
-  ThreadCount threads;
-  if (value != "auto") {
-    const int64_t count = integer_argument(flag, value, 1);
-    if (count > 4096) {
-      throw std::invalid_argument(flag + " is " + value +
-                                  "; expected auto or 1 to 4096");
-    }
-    threads.count = static_cast<int>(count);
-  }
-  return threads;
 }
 
 }  // namespace hairl

@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
         config.demo_steps = hairl::integer_argument("--demo-steps", demo_steps);
       }
       if (!threads.empty()) {
-        config.threads = hairl::thread_count_argument("--threads", threads);
+        config.threads = hairl::ThreadCount::parse(threads, "--threads");
       }
       if (bags.empty()) return usage();
       config.validate();

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
       } else if (args[i] == "--steps") {
         config.total_steps = hairl::integer_argument(args[i], args[i + 1], 1);
       } else if (args[i] == "--threads") {
-        config.threads = hairl::thread_count_argument(args[i], args[i + 1]);
+        config.threads = hairl::ThreadCount::parse(args[i + 1], args[i]);
       } else {
         std::fprintf(stderr, "unknown option %s\n", args[i].c_str());
         return usage();

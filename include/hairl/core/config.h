@@ -23,6 +23,9 @@ struct ThreadCount {
   bool is_auto() const { return count == 0; }
   // The count itself, or available_cores() for auto.
   int resolve() const;
+  // "auto" or an integer 1 to 4096; throws std::invalid_argument naming
+  // `what` (a config key, a command-line flag) otherwise.
+  static ThreadCount parse(const std::string& text, const std::string& what);
 };
 
 class Config {
