@@ -2,7 +2,7 @@
 # hairl_train): H-AIRL and the paper's comparison set. Defaults follow the
 # H-AIRL reference implementation (LucasCJYSDL/HierAIRL) where it is sound;
 # each deviation says why.
-task: hopper              # hopper | walker2d | ant
+task: hopper              # hopper | walker2d | antpush | ant | patrol
 # hairl        AIRL on (S, Z, Z', A) + directed information, SA policy
 # option_airl  AIRL on (S, Z, Z', A), no directed information
 # hgail        GAIL on (S, Z, Z', A) + directed information
@@ -18,6 +18,11 @@ demo_steps: 1000          # whole demo episodes, shuffled by seed, up to this ma
 # option path under the current policy (the reference's default), or
 # posterior, samples from the GRU posterior (the paper's Algorithm 1).
 e_step: viterbi
+# Demos annotated with options (the AntPush expert's stages, patrol's):
+# use, train on their labels and skip the E-step; check, run the E-step as
+# on unannotated demos (the paper's setting) and log its agreement with
+# them (metrics column option_agreement, best many-to-one mapping).
+demo_labels: use
 il_weight: 1.0            # alpha_2, the imitation reward's weight
 di_weight: 1.0e-4         # alpha_1, the posterior log-likelihood bonus (reference 1e-4)
 di_entropy: 1.0e-4        # high-level entropy bonus with directed information (reference 1e-4)
@@ -205,3 +210,13 @@ walker2d:
   # start ended seed 0 at 2,540 against the fitted 3,331, so it is not the
   # default.
   bc_pretrain_fits_std: false
+antpush:
+  demo_steps: 10000       # the reference's n_demo for AntPush
+  # The demos carry the composed expert's stages; the paper's demos are
+  # unsegmented, so the E-step runs and is scored against them.
+  demo_labels: check
+  # The reference's AntPush reward, -log(1 - D): positive like d, so the
+  # learned reward keeps the ant walking (and upright), but unbounded above,
+  # so reaching states D calls expert (the room, the goal) pays more than
+  # lingering.
+  airl_reward: softplus

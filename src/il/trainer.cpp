@@ -47,6 +47,11 @@ void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument("trainer config: " + message);
 }
 
+std::vector<int64_t> as_vector(const torch::Tensor& labels) {
+  const torch::Tensor flat = labels.to(torch::kLong).contiguous();
+  return {flat.data_ptr<int64_t>(), flat.data_ptr<int64_t>() + flat.numel()};
+}
+
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -62,7 +67,7 @@ const std::vector<std::string> kColumns = {
     "loss_value",         "entropy_high",     "entropy_low",
     "approx_kl",          "time_rollout",     "time_e_step",
     "time_discriminator", "time_posterior",   "time_ppo",
-    "time_evaluation",    "eval_success_rate"};
+    "time_evaluation",    "eval_success_rate", "option_agreement"};
 }  // namespace
 
 Algorithm algorithm(const std::string& name) {
@@ -93,6 +98,8 @@ void TrainerConfig::validate() const {
   require(a.imitation != "bc" || e_step == "viterbi",
           "e_step 'posterior' needs rollouts to train the posterior on; " +
               algo + " collects none: use e_step 'viterbi'");
+  require(demo_labels == "use" || demo_labels == "check",
+          "demo_labels is '" + demo_labels + "'; expected 'use' or 'check'");
   require(
       airl_reward == "logit" || airl_reward == "d" || airl_reward == "softplus",
       "airl_reward is '" + airl_reward +
@@ -234,6 +241,8 @@ struct Trainer::State {
   // reach 4) would let the discriminator tell it from any policy by values
   // that change nothing in the simulation.
   torch::Tensor demo_observations, demo_actions, demo_labels;
+  // The demos' own labels when demo_labels is "check" (undefined otherwise).
+  torch::Tensor demo_true_labels;
   std::unique_ptr<ControlLimits> limits;  // the control range
   Segments demo_segments;
   int64_t demo_terminations = 0;  // demo episodes that ended by termination
@@ -387,7 +396,8 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
   const bool annotated = s.algo.hierarchical && demos.annotated();
   s.demo_observations = torch::empty({steps, demos.observation_size});
   s.demo_actions = torch::empty({steps, demos.action_size});
-  if (annotated) s.demo_labels = torch::empty({steps}, torch::kLong);
+  torch::Tensor labels;
+  if (annotated) labels = torch::empty({steps}, torch::kLong);
   double total_return = 0;
   bool has_rewards = true;
   int64_t row = 0;
@@ -410,13 +420,17 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
               " at step " + std::to_string(t) + "; the policy has options 0.." +
               std::to_string(s.options() - 1));
         }
-        s.demo_labels[row + t] = e->options[t];
+        labels[row + t] = e->options[t];
       }
     }
     has_rewards &= e->rewards.size() == length;
     total_return += e->total_reward();
     s.demo_terminations += e->terminated;
     row += length;
+  }
+  if (annotated) {
+    (config.demo_labels == "use" ? s.demo_labels : s.demo_true_labels) =
+        labels;
   }
   if (has_rewards) s.demo_return = total_return / chosen.size();
   if (!s.demo_observations.isfinite().all().item<bool>() ||
@@ -601,6 +615,10 @@ torch::Tensor Trainer::State::demo_options(const torch::Tensor& normalized,
     labels = posterior->sample(normalized, demo_segments, generator);
   }
   p.time_e_step += since(start);
+  if (demo_true_labels.defined()) {
+    p.option_agreement = many_to_one_agreement(
+        as_vector(labels), as_vector(demo_true_labels), options());
+  }
   return labels;
 }
 
@@ -958,7 +976,7 @@ TrainerProgress Trainer::iterate() {
               p.ppo.loss_value,     p.ppo.entropy_high,  p.ppo.entropy_low,
               p.ppo.approx_kl,      p.time_rollout,      p.time_e_step,
               p.time_discriminator, p.time_posterior,    p.time_ppo,
-              p.time_evaluation,    p.eval_success_rate});
+              p.time_evaluation,    p.eval_success_rate, p.option_agreement});
   if (s.iteration % s.config.checkpoint_every == 0 || done()) checkpoint();
   return p;
 }
@@ -1038,6 +1056,9 @@ void Trainer::State::save_state() const {
   archive.write("demo_labels", demo_labels.defined()
                                    ? demo_labels
                                    : torch::empty({0}, torch::kLong));
+  archive.write("demo_true_labels", demo_true_labels.defined()
+                                        ? demo_true_labels
+                                        : torch::empty({0}, torch::kLong));
   archive.write("demo_starts", torch::tensor(demo_segments.starts));
   archive.write("demo_lengths", torch::tensor(demo_segments.lengths));
   archive.write("demo_terminations", torch::tensor(demo_terminations));
@@ -1098,6 +1119,11 @@ void Trainer::State::load_state(torch::serialize::InputArchive& archive) {
   archive.read("demo_terminations", terminations);
   demo_terminations = terminations.item<int64_t>();
   if (labels.numel() > 0) demo_labels = labels;
+  torch::Tensor true_labels;
+  if (archive.try_read("demo_true_labels", true_labels) &&
+      true_labels.numel() > 0) {
+    demo_true_labels = true_labels;
+  }
   demo_segments = Segments();
   for (int64_t i = 0; i < starts.numel(); ++i) {
     demo_segments.starts.push_back(starts[i].item<int64_t>());

@@ -60,6 +60,18 @@ TEST(Viterbi, LabelAgreementTakesTheBestRenaming) {
   EXPECT_THROW(label_agreement({0, 2}, {0, 1}, 2), std::invalid_argument);
 }
 
+TEST(Viterbi, ManyToOneAgreementLetsOptionsShareALabel) {
+  // Options 0 and 2 both stand for label 1; option 1 for label 0.
+  EXPECT_DOUBLE_EQ(many_to_one_agreement({0, 2, 1, 1}, {1, 1, 0, 0}, 3), 1.0);
+  EXPECT_DOUBLE_EQ(label_agreement({0, 2, 1, 1}, {1, 1, 0, 0}, 3), 0.75);
+  // More true labels than options: option 0 takes its most frequent one.
+  EXPECT_DOUBLE_EQ(many_to_one_agreement({0, 0, 0, 1}, {2, 2, 3, 0}, 2), 0.75);
+  EXPECT_THROW(many_to_one_agreement({0, 1}, {0}, 2), std::invalid_argument);
+  EXPECT_THROW(many_to_one_agreement({0, 2}, {0, 1}, 2), std::invalid_argument);
+  EXPECT_THROW(many_to_one_agreement({0, 1}, {0, -1}, 2),
+               std::invalid_argument);
+}
+
 TEST(Segments, SplitARolloutAtEpisodeStarts) {
   // 2 environments x 4 steps, time-major; option count 2 (dummy 2).
   // env 0 starts a new episode at t = 2; env 1 runs through.
@@ -316,6 +328,9 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   c = TrainerConfig();
   c.e_step = "guess";
   EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = TrainerConfig();
+  c.demo_labels = "ignore";
+  EXPECT_NE(refusal(c).find("demo_labels is 'ignore'"), std::string::npos);
   c = TrainerConfig();
   for (const char* form : {"d", "logit", "softplus"}) {
     c.airl_reward = form;
@@ -857,6 +872,38 @@ TEST(Trainer, FindsTheSubBehavioursOfUnlabelledDemos) {
   // Demo seeds 11-16 with run seeds 1-6: 1.000 each. Without the
   // nearest-mean rounds EM collapses to one option: 0.50 to 0.53.
   EXPECT_GT(label_agreement(found, truth, 2), 0.9);
+}
+
+// demo_labels "check": annotated demos go through the E-step as unlabelled
+// ones would, and the trainer scores its labels against theirs.
+TEST(Trainer, ChecksTheEStepAgainstTheDemosOwnLabels) {
+  std::vector<int64_t> truth;
+  Demonstrations demos = patrol_demos(4, 11, &truth);
+  size_t step = 0;
+  for (DemoEpisode& e : demos.episodes) {
+    for (int t = 0; t < e.length(); ++t) e.options.push_back(truth[step++]);
+  }
+  TrainerConfig config = tiny_config("hairl");
+  config.task = "patrol";
+  config.policy.options = 2;
+  config.iterations = 3;
+  config.ppo.envs = 4;
+  config.ppo.steps = 100;
+  config.bc_pretrain_epochs = 60;
+  config.seed = 1;
+  config.demo_labels = "check";
+  Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("patrol_check"));
+  double agreement = NAN;
+  while (!trainer.done()) {
+    const TrainerProgress p = trainer.iterate();
+    if (!std::isnan(p.option_agreement)) agreement = p.option_agreement;
+  }
+  // The labels were not given to it: EM found them (run seeds 1-4 pass), and
+  // a figure near 0.5 would mean the E-step did not run or was scored wrongly.
+  EXPECT_GT(agreement, 0.9);
+  config.demo_labels = "use";
+  Trainer uses(config, demos, HAIRL_MODEL_DIR, fresh_dir("patrol_use"));
+  EXPECT_TRUE(std::isnan(uses.iterate().option_agreement));
 }
 
 // A diverged network (a NaN in the critic here, which no action shows) ends

@@ -46,6 +46,10 @@ struct TrainerConfig {
   // Whole demo episodes, shuffled by seed, until this many steps (0: all).
   uint64_t demo_steps = 1000;
   std::string e_step = "viterbi";  // viterbi | posterior
+  // Demos annotated with options: "use" trains on their labels (no E-step);
+  // "check" runs the E-step as on unannotated demos and scores its labels
+  // against them (option_agreement).
+  std::string demo_labels = "use";
   double il_weight = 1.0;          // alpha_2: the imitation reward's weight
   double di_weight = 1e-4;         // alpha_1: the posterior bonus's weight
   double di_entropy = 1e-4;        // the high level's entropy bonus (with DI)
@@ -131,6 +135,7 @@ struct TrainerConfig {
     v("iterations", iterations);
     v("demo_steps", demo_steps);
     v("e_step", e_step);
+    v("demo_labels", demo_labels);
     v("il_weight", il_weight);
     v("di_weight", di_weight);
     v("di_entropy", di_entropy);
@@ -188,6 +193,9 @@ struct TrainerProgress {
   double eval_return = NAN, eval_std = NAN, best_return = NAN;
   // Evaluated episodes that reached the goal (tasks with one: AntPush).
   double eval_success_rate = NAN;
+  // The E-step's demo labels against the demos' own (demo_labels "check"),
+  // under the best many-to-one mapping of options to true labels.
+  double option_agreement = NAN;
   double demo_return = NAN;  // the training demos' mean episode return
   // The discriminator's accuracy on the update's samples after it, and its
   // last epoch's loss (NaN in iterations it did not train, and the loss when
