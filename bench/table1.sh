@@ -20,7 +20,7 @@ source "$(dirname "$0")/../scripts/env.sh"
 out="$repo/bench/results/table1"
 csv="$repo/bench/results/table1.csv"
 mkdir -p "$out"
-[ -f "$csv" ] || echo "task,demos,algo,seed,iterations,env_steps,seconds,demo_return,final_mean,final_std,final_min,final_max,best_eval_return,final_success_rate" > "$csv"
+[ -f "$csv" ] || echo "task,demos,algo,seed,iterations,env_steps,seconds,demo_return,final_mean,final_std,final_min,final_max,best_eval_return,final_success_rate,final_option_agreement" > "$csv"
 tool="$ws/devel/bin/hairl_train"
 declare -A demo_steps=([hopper]=1000 [walker2d]=5000 [antpush]=10000)
 
@@ -42,7 +42,7 @@ run() {
   [ -f "$dir/result.yaml" ] || return 0  # stopped: resumes next time
   local -A r
   while IFS=': ' read -r key value; do r[$key]=$value; done < "$dir/result.yaml"
-  echo "$task,$(basename "$bag" .bag),$algo,$seed,${r[iterations]},${r[env_steps]},${r[seconds]},${r[demo_return]},${r[final_mean]},${r[final_std]},${r[final_min]},${r[final_max]},${r[best_eval_return]},${r[final_success_rate]:-}" >> "$csv"
+  echo "$task,$(basename "$bag" .bag),$algo,$seed,${r[iterations]},${r[env_steps]},${r[seconds]},${r[demo_return]},${r[final_mean]},${r[final_std]},${r[final_min]},${r[final_max]},${r[best_eval_return]},${r[final_success_rate]:-},${r[final_option_agreement]:-}" >> "$csv"
   echo "done $name: ${r[final_mean]} +- ${r[final_std]} (demos ${r[demo_return]})"
 }
 export -f run

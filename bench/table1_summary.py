@@ -2,7 +2,8 @@
 """Table I from bench/results/table1.csv: final deterministic return,
 mean +- std over seeds (and its share of the demos' mean return), per task,
 demo source and algorithm (markdown); for tasks with a goal (AntPush) the
-success rate too, mean +- std over seeds."""
+success rate too, and for hierarchical policies on tasks with stages the
+share of steps whose option matches the stage, mean +- std over seeds."""
 import csv
 import statistics
 import sys
@@ -12,6 +13,7 @@ rows = list(csv.DictReader(open(sys.argv[1] if len(sys.argv) > 1 else
                                 "bench/results/table1.csv")))
 runs = defaultdict(list)
 successes = defaultdict(list)
+agreements = defaultdict(list)
 demos = defaultdict(list)
 for r in rows:
     key = (r["task"], r["demos"])
@@ -19,6 +21,9 @@ for r in rows:
     if r.get("final_success_rate"):
         successes[key + (r["algo"],)].append(
             100 * float(r["final_success_rate"]))
+    if r.get("final_option_agreement"):
+        agreements[key + (r["algo"],)].append(
+            100 * float(r["final_option_agreement"]))
     demos[key].append(float(r["demo_return"]))
 algos = ["hairl", "option_airl", "hgail", "option_gail", "gail", "airl", "bc",
          "hbc"]
@@ -39,8 +44,9 @@ for key in sorted(demos):
             cells.append(f"{mean:.1f} +- {statistics.pstdev(v):.1f} "
                          f"({100 * mean / demo:.1f} %"
                          + ("" if len(v) == 3 else f"; {len(v)} seeds") + ")")
-        s = successes.get(key + (a,), [])
-        if s:
-            spread = f" +- {statistics.pstdev(s):.1f}" if len(s) > 1 else ""
-            cells[-1] += f"; success {statistics.mean(s):.1f}{spread} %"
+        for label, figures in (("success", successes), ("options", agreements)):
+            s = figures.get(key + (a,), [])
+            if s:
+                spread = f" +- {statistics.pstdev(s):.1f}" if len(s) > 1 else ""
+                cells[-1] += f"; {label} {statistics.mean(s):.1f}{spread} %"
     print(f"| {key[0]} ({key[1]}) | {demo:.1f} | " + " | ".join(cells) + " |")

@@ -11,6 +11,7 @@
 
 #include "hairl/core/random.h"
 #include "hairl/il/estep.h"
+#include "hairl/il/label_agreement.h"
 #include "hairl/io/checked_file.h"
 #include "hairl/io/checkpoint.h"
 #include "hairl/io/learning_curve.h"
@@ -58,15 +59,15 @@ double since(Clock::time_point start) {
 }
 
 const std::vector<std::string> kColumns = {
-    "iteration",          "env_steps",        "seconds",
-    "steps_per_second",   "train_return",     "eval_return",
-    "eval_std",           "demo_return",      "expert_accuracy",
-    "policy_accuracy",    "f_accuracy",       "discriminator_loss",
-    "posterior_loss",     "bc_loss",          "imitation_reward",
-    "absorbing_reward",   "loss_high",        "loss_low",
-    "loss_value",         "entropy_high",     "entropy_low",
-    "approx_kl",          "time_rollout",     "time_e_step",
-    "time_discriminator", "time_posterior",   "time_ppo",
+    "iteration",          "env_steps",         "seconds",
+    "steps_per_second",   "train_return",      "eval_return",
+    "eval_std",           "demo_return",       "expert_accuracy",
+    "policy_accuracy",    "f_accuracy",        "discriminator_loss",
+    "posterior_loss",     "bc_loss",           "imitation_reward",
+    "absorbing_reward",   "loss_high",         "loss_low",
+    "loss_value",         "entropy_high",      "entropy_low",
+    "approx_kl",          "time_rollout",      "time_e_step",
+    "time_discriminator", "time_posterior",    "time_ppo",
     "time_evaluation",    "eval_success_rate", "option_agreement"};
 }  // namespace
 
@@ -429,8 +430,7 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
     row += length;
   }
   if (annotated) {
-    (config.demo_labels == "use" ? s.demo_labels : s.demo_true_labels) =
-        labels;
+    (config.demo_labels == "use" ? s.demo_labels : s.demo_true_labels) = labels;
   }
   if (has_rewards) s.demo_return = total_return / chosen.size();
   if (!s.demo_observations.isfinite().all().item<bool>() ||
@@ -547,6 +547,9 @@ Trainer::Report Trainer::report(int episodes) const {
       << "\nfinal_min: " << stats.min() << "\nfinal_max: " << stats.max();
   if (s.task->has_goal()) {
     out << "\nfinal_success_rate: " << stats.success_rate();
+  }
+  if (!std::isnan(stats.option_agreement)) {
+    out << "\nfinal_option_agreement: " << stats.option_agreement;
   }
   if (!sampled.returns.empty()) {
     out << "\nsampled_options_mean: " << sampled.mean()

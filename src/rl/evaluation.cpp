@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "hairl/il/label_agreement.h"
 #include "hairl/io/checkpoint.h"
 #include "hairl/sim/model.h"
 #include "hairl/sim/task.h"
@@ -77,6 +78,10 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
   std::vector<std::vector<int>> chosen_options(record ? episodes : 0);
   std::vector<std::vector<double>> rewards(record ? episodes : 0);
   std::vector<bool> terminated(episodes, false);
+  // Each step's option and the task's stage, when there are both.
+  const bool scores_options = task->stages() > 0 && policy.num_options() > 1;
+  std::vector<int> stage(episodes, -1);
+  std::vector<int64_t> step_options, step_stages;
   while (!running.empty()) {
     const int64_t rows = static_cast<int64_t>(running.size());
     torch::Tensor raw = torch::empty({rows, obs_size}, torch::kDouble);
@@ -84,9 +89,10 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
       std::copy_n(envs[running[r]]->observation().data(), obs_size,
                   raw.data_ptr<double>() + r * obs_size);
     }
-    const PolicyAction a =
+    PolicyAction a =
         act(policy, policy.normalize(raw), prev, mode, -1, generator);
     const torch::Tensor chosen = a.action.to(torch::kDouble).contiguous();
+    a.option = a.option.contiguous();
     std::vector<int> still;
     std::vector<int64_t> kept;
     Eigen::VectorXd action(act_size);
@@ -96,6 +102,11 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                                range.low[i], range.high[i]);
       }
       const int e = running[r];
+      if (scores_options) {
+        stage[e] = task->stage(envs[e]->observation().data(), stage[e]);
+        step_stages.push_back(stage[e]);
+        step_options.push_back(a.option.data_ptr<int64_t>()[r]);
+      }
       if (record) {
         seen[e].push_back(envs[e]->observation());
         sent[e].push_back(action);
@@ -115,6 +126,10 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
     }
     prev = a.option.index_select(0, torch::tensor(kept, torch::kLong));
     running.swap(still);
+  }
+  if (scores_options) {
+    stats.option_agreement =
+        many_to_one_agreement(step_options, step_stages, policy.num_options());
   }
   for (int e = 0; record && e < episodes; ++e) {
     DemoEpisode episode;

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "arguments.h"
-#include "hairl/il/estep.h"
+#include "hairl/il/label_agreement.h"
 #include "hairl/il/trainer.h"
 #include "hairl/sim/env.h"
 

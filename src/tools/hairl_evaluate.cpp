@@ -8,6 +8,7 @@
 // Deterministic (argmax option, mean action) unless --sampled (both levels
 // sampled) or --sampled-options (options sampled, mean actions). Prints each
 // episode's return and length, then mean +- std, min and max.
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -69,6 +70,10 @@ int main(int argc, char** argv) {
                 stats.max());
     if (evaluation.has_goal) {
       std::printf("; success rate %.1f %%", 100.0 * stats.success_rate());
+    }
+    if (!std::isnan(stats.option_agreement)) {
+      std::printf("; options match the task's stages on %.1f %% of steps",
+                  100.0 * stats.option_agreement);
     }
     std::printf("\n");
     if (!bag.empty()) {

@@ -120,6 +120,8 @@ TEST(AntPushExpert, CheckpointRoundTripKeepsTheSkill) {
   const EpisodeStats stats = evaluate_policy(*loaded.policy, f.model, f.task, 2,
                                              5, ActMode::kDeterministic);
   EXPECT_EQ(stats.successes.size(), 2u);
+  // Its options are the task's stages, step for step.
+  EXPECT_DOUBLE_EQ(stats.option_agreement, 1.0);
 }
 
 TEST(AntPushExpert, RefusesASkillOfAnotherShape) {

@@ -9,6 +9,7 @@
 #include <iterator>
 
 #include "hairl/il/estep.h"
+#include "hairl/il/label_agreement.h"
 #include "hairl/il/trainer.h"
 #include "hairl/io/checked_file.h"
 #include "hairl/io/checkpoint.h"

@@ -50,10 +50,10 @@ struct TrainerConfig {
   // "check" runs the E-step as on unannotated demos and scores its labels
   // against them (option_agreement).
   std::string demo_labels = "use";
-  double il_weight = 1.0;          // alpha_2: the imitation reward's weight
-  double di_weight = 1e-4;         // alpha_1: the posterior bonus's weight
-  double di_entropy = 1e-4;        // the high level's entropy bonus (with DI)
-  std::string airl_reward = "d";   // d | logit | softplus (config/hairl.yaml)
+  double il_weight = 1.0;         // alpha_2: the imitation reward's weight
+  double di_weight = 1e-4;        // alpha_1: the posterior bonus's weight
+  double di_entropy = 1e-4;       // the high level's entropy bonus (with DI)
+  std::string airl_reward = "d";  // d | logit | softplus (config/hairl.yaml)
   // tau in D = exp f / (exp f + pi^tau): the weight of the policy's
   // entropy in AIRL's reward f - tau log pi (the paper: 1).
   double airl_temperature = 0.1;

@@ -1,6 +1,7 @@
 // Evaluation episodes of a policy on the task's true reward.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,10 @@ struct EpisodeStats {
   std::vector<double> returns;
   std::vector<int> lengths;
   std::vector<bool> successes;  // the episode reached the task's goal
+  // The policy's options against the task's stages (Task::stage) over every
+  // step, under the best many-to-one mapping (label_agreement.h); NaN for a
+  // task without stages or a policy with one option.
+  double option_agreement = NAN;
   double mean() const;
   double success_rate() const;  // the fraction of successes
   double std() const;           // population standard deviation

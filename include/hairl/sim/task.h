@@ -35,6 +35,14 @@ class Task {
   // Whether the task has a goal whose reaching outcome() reports
   // (StepOutcome::success), so that a success rate means something.
   virtual bool has_goal() const { return false; }
+  // Tasks made of sub-tasks in a fixed order (AntPush's stages): how many
+  // (0: none), and the one an observation is in, given the previous step's
+  // (outside 0..stages()-1 at an episode's start). The ground truth a
+  // policy's options are scored against (EpisodeStats::option_agreement).
+  virtual int stages() const { return 0; }
+  virtual int stage(const double* /*observation*/, int /*previous*/) const {
+    return -1;
+  }
   // Whether cfrc_ext must be computed after the physics steps.
   virtual bool needs_contact_forces() const { return false; }
 

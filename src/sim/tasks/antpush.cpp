@@ -83,6 +83,11 @@ class AntPush : public Task {
   std::string model_file() const override { return "antpush.xml"; }
   int frame_skip() const override { return 5; }
   bool has_goal() const override { return true; }
+  // The composed expert's stages (antpush_stage).
+  int stages() const override { return kAntPushStages; }
+  int stage(const double* observation, int previous) const override {
+    return antpush_stage(observation, previous);
+  }
 
   void check_model(const mjModel& model) const override {
     const int block = mj_name2id(&model, mjOBJ_BODY, "movable_2_2");
