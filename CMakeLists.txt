@@ -93,7 +93,8 @@ target_link_libraries(hairl_learning PUBLIC hairl_core ${TORCH_LIBRARIES}
 target_precompile_headers(hairl_learning PRIVATE <torch/torch.h>)
 
 # The ROS adapter: demonstration bags (rosbag, no master needed).
-add_library(hairl_ros src/ros/demo_bag.cpp src/ros/demo_recording.cpp)
+add_library(hairl_ros src/ros/demo_bag.cpp src/ros/demo_recording.cpp
+  src/ros/launch_end.cpp)
 target_include_directories(hairl_ros PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_ros PUBLIC hairl_core ${catkin_LIBRARIES})
 add_dependencies(hairl_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -234,7 +235,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_thread_pool.cpp
     test/unit/test_tools.cpp
     test/unit/main.cpp)
-  target_link_libraries(test_sim hairl_core)
+  target_link_libraries(test_sim hairl_core hairl_ros)
   target_compile_definitions(test_sim PRIVATE ${test_definitions})
 
   catkin_add_gtest(test_learning

@@ -12,7 +12,7 @@
   <arg name="mode" default="lockstep" doc="lockstep or realtime"/>
   <arg name="seed" default="0" doc="seed of the episodes and of the policy's sampling"/>
   <arg name="use_sim_time" default="true" doc="publish /clock from the simulation"/>
-  <arg name="required" default="true" doc="end the launch when the recording ends"/>
+  <arg name="exit_when_done" default="true" doc="end the launch when the recording ends (false: keep the simulator and policy running)"/>
 
   <include file="$(find hairl)/launch/sim.launch">
     <arg name="task" value="$(arg task)"/>
@@ -27,7 +27,8 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="task" value="$(arg task)"/>
   </node>
-  <node name="demo_recorder" pkg="hairl" type="demo_recorder" output="screen" required="$(arg required)">
+  <node name="demo_recorder" pkg="hairl" type="demo_recorder" output="screen">
+    <param name="exit_when_done" value="$(arg exit_when_done)"/>
     <param name="bag" value="$(arg bag)"/>
     <param name="episodes" value="$(arg episodes)"/>
     <param name="source" value="$(arg checkpoint)"/>

@@ -17,8 +17,10 @@
   <arg name="eval_episodes" default="0" doc="episodes of the final evaluation; 0 = the config's final_episodes (20)"/>
   <arg name="exit_when_done" default="true" doc="end the launch when the run ends (false: keep serving ~train and ~evaluate)"/>
 
-  <node name="trainer_node" pkg="hairl" type="trainer_node" output="screen"
-        required="$(arg exit_when_done)">
+  <!-- Not required="true": at the run's end the node ends the launch
+       itself (hairl/ros/launch_end.h), without roslaunch's red "REQUIRED
+       process has died" that a clean exit would print. -->
+  <node name="trainer_node" pkg="hairl" type="trainer_node" output="screen">
     <param name="config" value="$(arg config)"/>
     <param name="task" value="$(arg task)"/>
     <param name="algo" value="$(arg algo)"/>

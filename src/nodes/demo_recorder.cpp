@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "hairl/ros/demo_recording.h"
+#include "hairl/ros/launch_end.h"
 #include "hairl/ros/params.h"
 
 namespace {
@@ -39,7 +40,10 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");
   std::unique_ptr<hairl::DemoRecording> recording;
   std::vector<ros::Subscriber> subs;
+  // Under roslaunch, the end of the recording (or a failure) ends the launch.
+  bool exit_when_done = false;
   try {
+    exit_when_done = hairl::param(pnh, "exit_when_done", false);
     std::string path;
     if (!pnh.getParam("bag", path) || path.empty()) {
       throw std::invalid_argument(
@@ -83,6 +87,7 @@ int main(int argc, char** argv) {
                       : "until stopped");
   } catch (const std::exception& e) {
     ROS_FATAL("demo_recorder cannot start: %s", e.what());
+    if (exit_when_done) hairl::end_launch();
     return 1;
   }
   while (!g_stop && !recording->done() && ros::ok()) {
@@ -94,6 +99,7 @@ int main(int argc, char** argv) {
     recording->close();
   } catch (const std::exception& e) {
     ROS_FATAL("demo_recorder: %s", e.what());
+    if (exit_when_done) hairl::end_launch();
     return 1;
   }
   std::printf(
@@ -103,6 +109,7 @@ int main(int argc, char** argv) {
       static_cast<unsigned long long>(recording->steps()),
       recording->path().c_str(), recording->skipped());
   std::fflush(stdout);
+  if (exit_when_done && !g_stop) hairl::end_launch();
   ros::shutdown();
   return 0;
 }

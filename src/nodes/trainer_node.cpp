@@ -24,6 +24,7 @@
 #include "hairl/il/trainer.h"
 #include "hairl/ros/demo_bag.h"
 #include "hairl/ros/demo_recording.h"
+#include "hairl/ros/launch_end.h"
 #include "hairl/ros/params.h"
 
 namespace {
@@ -98,11 +99,22 @@ class Training {
     on_train(srv.request, srv.response);
     if (!srv.response.success) {
       ROS_ERROR("trainer_node: %s", srv.response.message.c_str());
-      if (exit_when_done_) ros::shutdown();
+      failed_ = true;
+      if (exit_when_done_) finish();
     }
   }
 
+  // Whether the last run (or the autostart) failed: the node's exit status.
+  bool failed() const { return failed_; }
+
  private:
+  // exit_when_done: ends the node and, under roslaunch, the launch (a clean
+  // end without roslaunch's "REQUIRED process has died").
+  static void finish() {
+    hairl::end_launch();
+    ros::shutdown();
+  }
+
   static std::vector<std::string> split(const std::string& text) {
     std::vector<std::string> parts;
     std::istringstream in(text);
@@ -217,8 +229,9 @@ class Training {
       ROS_ERROR("trainer_node: %s", message.c_str());
     }
     publish(last, true, success, message);
+    failed_ = !success;
     running_ = false;
-    if (exit_when_done_) ros::shutdown();
+    if (exit_when_done_) finish();
   }
 
   static std::string summary(const hairl::Trainer& trainer,
@@ -368,7 +381,7 @@ class Training {
   RunRequest defaults_;
   int eval_episodes_ = 0;  // 0: the config's final_episodes
   bool exit_when_done_ = false;
-  std::atomic<bool> running_{false}, stop_{false};
+  std::atomic<bool> running_{false}, stop_{false}, failed_{false};
   std::string run_id_, last_policy_;
   std::thread worker_;
   ros::Publisher progress_pub_;
@@ -488,8 +501,9 @@ int main(int argc, char** argv) {
     training->autostart();
   } catch (const std::exception& e) {
     ROS_FATAL("trainer_node cannot start: %s", e.what());
+    if (pnh.param("exit_when_done", false)) hairl::end_launch();
     return 1;
   }
   ros::spin();
-  return 0;
+  return training->failed() ? 1 : 0;
 }
