@@ -156,8 +156,16 @@ void Config::read(const std::string& key, std::vector<int>& value) const {
 void Config::check_keys(const std::vector<std::string>& known) const {
   if (!impl_->node.IsMap()) return;
   std::string unknown;
+  std::vector<std::string> seen;
   for (const auto& entry : impl_->node) {
     const std::string key = entry.first.as<std::string>();
+    // YAML maps hold each key once, but yaml-cpp keeps the first of two
+    // silently: the second, likely the intended one, would be ignored.
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+      throw std::invalid_argument(origin() + ": " + key +
+                                  " is set twice; expected it once");
+    }
+    seen.push_back(key);
     if (std::find(known.begin(), known.end(), key) == known.end()) {
       unknown += (unknown.empty() ? "" : ", ") + key;
     }

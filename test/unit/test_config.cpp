@@ -32,6 +32,12 @@ TEST(Config, RefusesUnknownKeysWrongTypesAndBadValues) {
                           policy);
             }).find("test.yaml: unknown setting(s) optoins"),
             std::string::npos);
+  // A key given twice (yaml-cpp would keep the first one silently).
+  EXPECT_NE(message_of([&] {
+              read_config(Config::from_string("options: 3\noptions: 5", "t"),
+                          policy);
+            }).find("t: options is set twice"),
+            std::string::npos);
   EXPECT_NE(message_of([&] {
               read_config(Config::from_string("options: many", "t"), policy);
             }).find("options is 'many'; expected an integer"),

@@ -769,6 +769,64 @@ TEST(Trainer, ResumesAKilledRunToTheSameResult) {
 // One seed, one run, whatever the thread count: the environments step in
 // fixed slices and LibTorch's kernels at these sizes do not split their
 // reductions.
+// config/hairl.yaml's settings at a small size: the warm start, the
+// accuracy gate, the falling std bound, scaled rewards, and evaluations,
+// discriminator updates and checkpoints at periods of their own (5, 3, 10).
+TrainerConfig small_shipped_config() {
+  TrainerConfig c;
+  c.iterations = 40;
+  c.demo_steps = 0;
+  c.ppo.envs = 2;
+  c.ppo.steps = 64;
+  c.ppo.epochs = 2;
+  c.ppo.minibatch = 64;
+  c.discriminator_epochs = 2;
+  c.discriminator_minibatch = 64;
+  c.discriminator.hidden = {32};
+  c.posterior.hidden = 16;
+  c.posterior.layers = 1;
+  c.bc_pretrain_epochs = 2;
+  c.bc_epochs = 2;
+  c.eval_every = 5;
+  c.eval_episodes = 1;
+  c.checkpoint_every = 10;
+  c.threads = ThreadCount{1};
+  return c;
+}
+
+// Killed just after a checkpoint, at an evaluation, at a discriminator
+// update and just before a checkpoint, a run resumed from its state.pt
+// equals the uninterrupted one for the 20 or more iterations that follow.
+TEST(Trainer, AResumedRunEqualsTheUninterruptedOneWhereverItWasKilled) {
+  const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  const TrainerConfig config = small_shipped_config();
+  const std::string whole = fresh_dir("resume_whole");
+  std::atomic<bool> stop{false};
+  {
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR, whole);
+    run_training(trainer, stop, nullptr);
+  }
+  std::unique_ptr<Trainer> reference = Trainer::resume(whole, HAIRL_MODEL_DIR);
+  for (int killed_after : {11, 15, 18, 19}) {
+    SCOPED_TRACE("killed after iteration " + std::to_string(killed_after));
+    const std::string killed =
+        fresh_dir("resume_killed_" + std::to_string(killed_after));
+    {
+      Trainer trainer(config, demos, HAIRL_MODEL_DIR, killed);
+      for (int i = 0; i < killed_after; ++i) trainer.iterate();
+    }
+    std::unique_ptr<Trainer> resumed = Trainer::resume(killed, HAIRL_MODEL_DIR);
+    EXPECT_EQ(resumed->iteration(), 10);
+    run_training(*resumed, stop, nullptr);
+    EXPECT_EQ(metrics_without_times(whole), metrics_without_times(killed));
+    const auto a = reference->policy()->named_parameters();
+    const auto b = resumed->policy()->named_parameters();
+    for (const auto& item : a) {
+      EXPECT_TRUE(item.value().equal(*b.find(item.key()))) << item.key();
+    }
+  }
+}
+
 TEST(Trainer, GivesTheSameRunWithAnyThreadCount) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
   TrainerConfig config = tiny_config("hairl");
