@@ -75,6 +75,7 @@ add_library(hairl_learning
   src/nn/discriminator.cpp
   src/nn/flat_policy.cpp
   src/nn/mlp.cpp
+  src/nn/optimizer_state.cpp
   src/nn/option_policy.cpp
   src/nn/policy.cpp
   src/nn/posterior.cpp
@@ -242,6 +243,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_config.cpp
     test/unit/test_policy.cpp
     test/unit/test_ppo.cpp
+    test/unit/test_optimizer_state.cpp
     test/unit/test_checkpoint.cpp
     test/unit/test_imitation.cpp
     test/unit/test_antpush_expert.cpp

@@ -16,6 +16,7 @@
 #include "hairl/io/checkpoint.h"
 #include "hairl/io/learning_curve.h"
 #include "hairl/io/metrics.h"
+#include "hairl/nn/optimizer_state.h"
 #include "hairl/nn/threads.h"
 #include "hairl/rl/collector.h"
 #include "hairl/rl/reward_scaler.h"
@@ -1038,22 +1039,17 @@ void Trainer::State::save_state() const {
   auto save_module = [&archive](const char* name,
                                 const torch::nn::Module& module,
                                 const torch::optim::Optimizer* optimizer) {
-    torch::serialize::OutputArchive m, o;
+    torch::serialize::OutputArchive m;
     module.save(m);
     archive.write(name, m);
-    optimizer->save(o);
-    archive.write(std::string(name) + "_optimizer", o);
+    save_optimizer(archive, std::string(name) + "_optimizer", *optimizer);
   };
   if (discriminator) {
     save_module("discriminator", *discriminator, discriminator_optimizer.get());
   }
   if (posterior)
     save_module("posterior", *posterior, posterior_optimizer.get());
-  if (bc_optimizer) {
-    torch::serialize::OutputArchive o;
-    bc_optimizer->save(o);
-    archive.write("bc_optimizer", o);
-  }
+  if (bc_optimizer) save_optimizer(archive, "bc_optimizer", *bc_optimizer);
   archive.write("demo_observations", demo_observations);
   archive.write("demo_actions", demo_actions);
   archive.write("demo_labels", demo_labels.defined()
@@ -1095,11 +1091,10 @@ void Trainer::State::load_state(torch::serialize::InputArchive& archive) {
   scaler->load(scaler_state);
   auto load_module = [&archive](const char* name, torch::nn::Module& module,
                                 torch::optim::Optimizer* optimizer) {
-    torch::serialize::InputArchive m, o;
+    torch::serialize::InputArchive m;
     archive.read(name, m);
     module.load(m);
-    archive.read(std::string(name) + "_optimizer", o);
-    optimizer->load(o);
+    load_optimizer(archive, std::string(name) + "_optimizer", *optimizer);
   };
   if (discriminator) {
     load_module("discriminator", *discriminator, discriminator_optimizer.get());
@@ -1107,11 +1102,7 @@ void Trainer::State::load_state(torch::serialize::InputArchive& archive) {
   }
   if (posterior)
     load_module("posterior", *posterior, posterior_optimizer.get());
-  if (bc_optimizer) {
-    torch::serialize::InputArchive o;
-    archive.read("bc_optimizer", o);
-    bc_optimizer->load(o);
-  }
+  if (bc_optimizer) load_optimizer(archive, "bc_optimizer", *bc_optimizer);
   torch::Tensor labels, starts, lengths;
   archive.read("demo_observations", demo_observations);
   archive.read("demo_actions", demo_actions);

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "hairl/nn/optimizer_state.h"
 #include "hairl/rl/gae.h"
 
 namespace hairl {
@@ -227,10 +228,8 @@ void Ppo::save(torch::serialize::OutputArchive& archive) const {
        {std::pair{"high", optimizers_->high.get()},
         std::pair{"low", optimizers_->low.get()},
         std::pair{"critic", optimizers_->critic.get()}}) {
-    if (!optimizer) continue;
-    torch::serialize::OutputArchive state;
-    optimizer->save(state);
-    archive.write(std::string("optimizer_") + name, state);
+    if (optimizer)
+      save_optimizer(archive, std::string("optimizer_") + name, *optimizer);
   }
 }
 
@@ -239,10 +238,8 @@ void Ppo::load(torch::serialize::InputArchive& archive) {
        {std::pair{"high", optimizers_->high.get()},
         std::pair{"low", optimizers_->low.get()},
         std::pair{"critic", optimizers_->critic.get()}}) {
-    if (!optimizer) continue;
-    torch::serialize::InputArchive state;
-    archive.read(std::string("optimizer_") + name, state);
-    optimizer->load(state);
+    if (optimizer)
+      load_optimizer(archive, std::string("optimizer_") + name, *optimizer);
   }
 }
 

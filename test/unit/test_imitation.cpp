@@ -779,7 +779,9 @@ TrainerConfig small_shipped_config() {
   c.ppo.envs = 2;
   c.ppo.steps = 64;
   c.ppo.epochs = 2;
-  c.ppo.minibatch = 64;
+  // Minibatches small enough that some miss every episode start, so the
+  // initial option's logits go without a gradient in them.
+  c.ppo.minibatch = 16;
   c.discriminator_epochs = 2;
   c.discriminator_minibatch = 64;
   c.discriminator.hidden = {32};
