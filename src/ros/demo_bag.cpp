@@ -165,27 +165,43 @@ BagContents read_bag(const std::string& path) {
                                DemoTopics::kInfo, DemoTopics::kObservation,
                                DemoTopics::kAction}));
     ros::Time last_stamp;  // of the current run's latest observation
+    // Each stamp's observations, by run and bag time: after a restart two
+    // runs share stamps, and the recorder may log an action before the
+    // observation it answers, so an action is matched after the pass.
+    std::map<uint64_t, std::vector<std::pair<int, ros::Time>>> observed;
     for (const rosbag::MessageInstance& m : view) {
       if (auto info = m.instantiate<DemoInfo>()) {
         contents.infos.push_back(*info);
       } else if (auto obs = m.instantiate<Observation>()) {
         if (obs->header.stamp < last_stamp) ++contents.runs;
         last_stamp = obs->header.stamp;
+        observed[last_stamp.toNSec()].push_back(
+            {contents.runs - 1, m.getTime()});
         auto& steps = contents.episodes[{contents.runs - 1, obs->episode}];
         if (!steps.emplace(obs->step, Step{m.getTime(), *obs}).second) {
           ++contents.repeats;  // the simulator repeated it (resend)
         }
       } else if (auto action = m.instantiate<Action>()) {
-        // An action answers an observation already seen: one stamped past
-        // the current run's clock is a late answer from the run before.
-        const int run =
-            contents.runs - 1 -
-            (contents.runs > 1 && action->header.stamp > last_stamp);
-        contents.actions.push_back({m.getTime(), *action, run});
+        contents.actions.push_back({m.getTime(), *action, contents.runs - 1});
       } else {
         throw DemoBagError("bag '" + path + "': topic '" + m.getTopic() +
                            "' has type " + m.getDataType() +
                            "; expected hairl messages");
+      }
+    }
+    // An action belongs to the run of the observation it answers (its
+    // stamp) recorded nearest to it; an unstamped one to the run recording
+    // when it came.
+    for (TimedAction& a : contents.actions) {
+      const auto match = observed.find(a.msg.header.stamp.toNSec());
+      if (match == observed.end()) continue;
+      double nearest = INFINITY;
+      for (const auto& [run, time] : match->second) {
+        const double gap = std::abs((time - a.time).toSec());
+        if (gap < nearest) {
+          nearest = gap;
+          a.run = run;
+        }
       }
     }
   } catch (const rosbag::BagException& e) {

@@ -146,6 +146,59 @@ TEST(Record, CtrlCMidEpisodeKeepsEveryFinishedEpisode) {
   std::remove(bag.c_str());
 }
 
+// A simulator restarted mid-recording starts its clock and its episode ids
+// again; the bag keeps its runs' episodes apart. Its own simulator, expert
+// and recorder in a namespace: kill the simulator after the second episode,
+// start another, stop after the fourth.
+TEST(Record, ASimulatorRestartMidRecordingKeepsEveryEpisodeApart) {
+  const std::string ns = "restart_" + std::to_string(::getpid());
+  const std::string bag = ::testing::TempDir() + "hairl_" + ns + ".bag";
+  const std::string log = bag + ".log";
+  const std::string wait_for_episodes =
+      "for i in $(seq 1200); do grep -q ' %d so far' " + log +
+      " && break; sleep 0.1; done; ";
+  auto waiting = [&](int n) {
+    std::string w = wait_for_episodes;
+    w.replace(w.find("%d"), 2, std::to_string(n));
+    return w;
+  };
+  const std::string sim =
+      "rosrun hairl sim_node _task:=hopper _mode:=lockstep > /dev/null 2>&1 "
+      "& sim=$!; ";
+  const std::string command =
+      "export ROSCONSOLE_STDOUT_LINE_BUFFERED=1 ROS_NAMESPACE=" + ns + "; " +
+      sim +
+      "rosrun hairl policy_node _task:=hopper _checkpoint:=$(rospack find "
+      "hairl)/data/experts/hopper.pt _deterministic:=true > /dev/null 2>&1 "
+      "& policy=$!; sleep 1; "
+      "rosrun hairl demo_recorder _bag:=" +
+      bag + " _episodes:=0 _sim:=/" + ns + "/sim_node > " + log +
+      " 2>&1 & recorder=$!; " + waiting(2) + "kill -INT $sim; wait $sim; " +
+      sim + waiting(4) +
+      "kill -INT $recorder; wait $recorder; kill -INT $sim $policy; "
+      "wait; cat " +
+      log + "; rm -f " + log;
+  const std::string text = hairl::test::run_command(command).output;
+  ASSERT_TRUE(exists(bag)) << text;
+  ASSERT_NE(text.find(" 4 so far"), std::string::npos) << text;
+  // Every episode the recorder counted, none merged: the two runs' episodes
+  // 1 and 2 stay four episodes, each a whole 1,000-step expert episode.
+  const size_t counted = text.rfind(" so far");
+  const int recorded = std::stoi(text.substr(text.rfind(',', counted) + 2));
+  hairl::DemoLoadReport report;
+  const hairl::Demonstrations demos =
+      hairl::load_demo_bags({bag}, "hopper", &report);
+  EXPECT_EQ(static_cast<int>(demos.episodes.size()), recorded) << text;
+  for (const auto& episode : demos.episodes) {
+    EXPECT_EQ(episode.length(), 1000) << episode.source;
+  }
+  ASSERT_FALSE(report.warnings.empty());
+  EXPECT_NE(report.warnings[0].find("spans 2 simulator runs"),
+            std::string::npos)
+      << report.warnings[0];
+  std::remove(bag.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

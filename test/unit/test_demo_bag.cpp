@@ -325,6 +325,22 @@ TEST_F(DemoBagTest, ASimulatorRestartDoesNotMergeEpisodes) {
             std::string::npos);
 }
 
+// The recorder may log an action before the observation it answers (two
+// connections); after a restart it still belongs to the new run.
+TEST_F(DemoBagTest, ARestartedRunKeepsActionsLoggedBeforeTheirObservations) {
+  std::vector<Entry> second = episode(1, 5, 1.0);
+  for (size_t i = 0; i < second.size(); ++i) {
+    second[i].time += 10.0 - (i % 2 == 1 ? 0.002 : 0.0);  // odd: actions
+  }
+  write_bag("restart_early.bag", join({episode(1, 3, 1.0), second}));
+  const Demonstrations d =
+      load_demo_bags({path("restart_early.bag")}, "hopper");
+  ASSERT_EQ(d.episodes.size(), 2u);
+  EXPECT_EQ(d.episodes[1].length(), 5);
+  EXPECT_EQ(d.episodes[1].actions(0, 0), -1000.0);
+  EXPECT_EQ(d.episodes[1].actions(4, 0), -(1000.0 + 4));
+}
+
 TEST_F(DemoBagTest, BadBagsAreRefusedNamingFileAndProblem) {
   EXPECT_NE(load_error({path("missing.bag")}).find("cannot read bag"),
             std::string::npos);
