@@ -215,8 +215,16 @@ antpush:
   # The demos carry the composed expert's stages; the paper's demos are
   # unsegmented, so the E-step runs and is scored against them.
   demo_labels: check
-  # The reference's AntPush reward, -log(1 - D): positive like d, so the
-  # learned reward keeps the ant walking (and upright), but unbounded above,
-  # so reaching states D calls expert (the room, the goal) pays more than
-  # lingering.
-  airl_reward: softplus
+  # The learned reward f alone (logit at tau 0.01, tau_H 0): AIRL's
+  # entropy term -tau log pi is what undoes the warm start here. With the
+  # reference's softplus, -log(1 - D), the BC-warm-started policy (100 %
+  # success) fell to 0 % by iteration 30-70 whatever the temperatures; with
+  # logit at tau 0.1 later (seed 1 by 50, seed 0 by 110), and at a third of
+  # the learning rate as fast; at tau 0.01, tau_H 0 seed 1 held 75-100 %
+  # all run (bench/results/README.md, "AntPush: H-AIRL's imitation reward").
+  airl_reward: logit
+  airl_temperature: 0.01
+  airl_option_temperature: 0
+  # Compute-limited budget (614,400 steps; the reference: 2,000 iterations,
+  # 8.2 M); the learning rates anneal to 0 over it.
+  iterations: 150
