@@ -15,7 +15,7 @@ endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs std_srvs sensor_msgs geometry_msgs rosgraph_msgs
-  tf2 tf2_ros tf2_msgs rosbag message_generation)
+  tf2 tf2_ros tf2_msgs rosbag visualization_msgs message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
 find_package(Torch REQUIRED)
@@ -36,7 +36,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES hairl_core hairl_learning hairl_ros
   CATKIN_DEPENDS roscpp std_msgs std_srvs sensor_msgs geometry_msgs
-                 rosgraph_msgs tf2_ros message_runtime
+                 rosgraph_msgs tf2_ros visualization_msgs message_runtime
   DEPENDS mujoco EIGEN3)
 
 # The ROS-free core, in two libraries so that the simulator does not load
@@ -49,6 +49,7 @@ add_library(hairl_core
   src/sim/env.cpp
   src/sim/env_batch.cpp
   src/sim/model.cpp
+  src/sim/scene.cpp
   src/sim/tasks/ant.cpp
   src/sim/tasks/antgoal.cpp
   src/sim/tasks/antpush.cpp
@@ -95,7 +96,7 @@ target_precompile_headers(hairl_learning PRIVATE <torch/torch.h>)
 
 # The ROS adapter: demonstration bags (rosbag, no master needed).
 add_library(hairl_ros src/ros/demo_bag.cpp src/ros/demo_recording.cpp
-  src/ros/launch_end.cpp)
+  src/ros/launch_end.cpp src/ros/scene_markers.cpp)
 target_include_directories(hairl_ros PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_ros PUBLIC hairl_core ${catkin_LIBRARIES})
 add_dependencies(hairl_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -121,7 +122,7 @@ set(hairl_tools hairl_import hairl_demos hairl_train hairl_evaluate
 # Nodes: translation between ROS and the core, nothing more.
 add_executable(sim_node src/nodes/sim_node.cpp)
 target_include_directories(sim_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(sim_node hairl_core ${catkin_LIBRARIES})
+target_link_libraries(sim_node hairl_ros ${catkin_LIBRARIES})
 add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(policy_node src/nodes/policy_node.cpp)
@@ -233,6 +234,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_tasks.cpp
     test/unit/test_antpush.cpp
     test/unit/test_env.cpp
+    test/unit/test_scene.cpp
     test/unit/test_thread_pool.cpp
     test/unit/test_tools.cpp
     test/unit/main.cpp)
@@ -263,7 +265,8 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest_gtest(test_sim_node test/ros/sim_node.test
     test/ros/test_sim_node.cpp)
-  target_include_directories(test_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
+  target_include_directories(test_sim_node PRIVATE ${catkin_INCLUDE_DIRS}
+    ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(test_sim_node ${catkin_LIBRARIES})
   add_dependencies(test_sim_node sim_node watch_episodes
     ${PROJECT_NAME}_generate_messages_cpp)
@@ -285,6 +288,11 @@ if(CATKIN_ENABLE_TESTING)
     HAIRL_TRAIN_TOOL="$<TARGET_FILE:hairl_train>")
   add_dependencies(test_trainer_node trainer_node hairl_train
     ${PROJECT_NAME}_generate_messages_cpp)
+
+  add_rostest_gtest(test_rviz test/ros/rviz.test test/ros/test_rviz.cpp)
+  target_include_directories(test_rviz PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_rviz ${catkin_LIBRARIES})
+  add_dependencies(test_rviz sim_node policy_node)
 
   add_rostest_gtest(test_policy_node test/ros/deploy.test
     test/ros/test_policy_node.cpp)

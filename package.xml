@@ -24,10 +24,12 @@
   <depend>tf2_ros</depend>
   <depend>tf2_msgs</depend>
   <depend>rosbag</depend>
+  <depend>visualization_msgs</depend>
   <depend>eigen</depend>
   <depend>mujoco</depend>
   <depend>zlib</depend>
   <exec_depend>gnuplot</exec_depend>
+  <exec_depend>rviz</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

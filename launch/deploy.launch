@@ -7,7 +7,7 @@
   <arg name="deterministic" default="true" doc="argmax option and mean action (false: sample)"/>
   <arg name="seed" default="0" doc="seed of the simulator's episodes and the policy's sampling"/>
   <arg name="use_sim_time" default="true" doc="publish /clock from the simulation and let every node follow it"/>
-  <arg name="headless" default="true" doc="no viewer (hairl has no viewer yet; kept for launch compatibility)"/>
+  <arg name="rviz" default="false" doc="open RViz (config/hairl.rviz: the robot in its option's colour)"/>
 
   <include file="$(find hairl)/launch/sim.launch">
     <arg name="task" value="$(arg task)"/>
@@ -15,7 +15,7 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="use_sim_time" value="$(arg use_sim_time)"/>
-    <arg name="headless" value="$(arg headless)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
   </include>
   <node name="policy_node" pkg="hairl" type="policy_node" output="screen" required="true">
     <rosparam command="load" file="$(find hairl)/config/policy.yaml"/>

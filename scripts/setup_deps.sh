@@ -12,9 +12,10 @@ packages=(
   python3-roslaunch python3-rosmaster rosout python3-rostest rosbash python3-rosbag
   python3-rosservice python3-rostopic python3-rosnode python3-rosparam
   python3-sensor-msgs python3-geometry-msgs python3-std-srvs python3-tf2-msgs
-  python3-rosgraph-msgs
+  python3-rosgraph-msgs libvisualization-msgs-dev python3-visualization-msgs
   libeigen3-dev libgtest-dev libyaml-cpp-dev libmujoco-dev libqhull-dev libgl-dev
   libtorch-dev libopenblas0-pthread zlib1g-dev gnuplot-nox
+  rviz xvfb ffmpeg
   cmake g++ make clang-format catkin-lint
 )
 

@@ -27,8 +27,10 @@
 #include <thread>
 
 #include "hairl/ros/params.h"
+#include "hairl/ros/scene_markers.h"
 #include "hairl/sim/env.h"
 #include "hairl/sim/model.h"
+#include "hairl/sim/scene.h"
 #include "hairl/sim/task.h"
 
 namespace {
@@ -133,6 +135,8 @@ class SimNode {
                                                         /*latch=*/true);
     joint_state_pub_ =
         nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+    marker_pub_ =
+        nh.advertise<visualization_msgs::MarkerArray>("scene_markers", 2);
     if (publish_clock_) {
       clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     }
@@ -260,10 +264,24 @@ class SimNode {
       }
       joint_state_pub_.publish(joints);
     }
-    if (!settings_.publish_tf) return;
     const mjModel& model = env_->model();
+    if (!settings_.publish_tf && marker_pub_.getNumSubscribers() == 0) return;
     const mjData& poses = poses_->read(data);
-    std::vector<geometry_msgs::TransformStamped> transforms(model.nbody - 1);
+    if (marker_pub_.getNumSubscribers() > 0) {
+      // The option's text floats above the robot.
+      const int root = hairl::robot_body(model);
+      hairl::SceneMarkerSettings markers{
+          settings_.world_frame,
+          option_,
+          {poses.xpos[3 * root], poses.xpos[3 * root + 1],
+           poses.xpos[3 * root + 2] + 0.6}};
+      marker_pub_.publish(hairl::scene_markers(hairl::scene_parts(model, poses),
+                                               markers, stamp));
+    }
+    if (!settings_.publish_tf) return;
+    // Every body, and `robot`: the robot's position without its turn, for a
+    // viewer's camera to follow.
+    std::vector<geometry_msgs::TransformStamped> transforms(model.nbody);
     for (int b = 1; b < model.nbody; ++b) {
       geometry_msgs::TransformStamped& t = transforms[b - 1];
       t.header.stamp = stamp;
@@ -278,6 +296,15 @@ class SimNode {
       t.transform.rotation.y = poses.xquat[4 * b + 2];
       t.transform.rotation.z = poses.xquat[4 * b + 3];
     }
+    geometry_msgs::TransformStamped& robot = transforms.back();
+    const int root = hairl::robot_body(model);
+    robot.header.stamp = stamp;
+    robot.header.frame_id = settings_.world_frame;
+    robot.child_frame_id = settings_.frame_prefix + "robot";
+    robot.transform.translation.x = poses.xpos[3 * root];
+    robot.transform.translation.y = poses.xpos[3 * root + 1];
+    robot.transform.translation.z = poses.xpos[3 * root + 2];
+    robot.transform.rotation.w = 1.0;
     tf_broadcaster_.sendTransform(transforms);
   }
 
@@ -301,6 +328,7 @@ class SimNode {
     const Eigen::VectorXd action = Eigen::Map<const Eigen::VectorXd>(
         msg->action.data(), static_cast<Eigen::Index>(msg->action.size()));
     std::lock_guard<std::mutex> lock(mutex_);
+    option_ = msg->option;
     std::string error;
     if (settings_.mode == Mode::kRealtime) {
       try {
@@ -431,6 +459,7 @@ class SimNode {
   std::vector<hairl::ScalarJoint> joints_;
   std::mutex mutex_;  // guards env_, poses_, ticks_, held_action_
   Eigen::VectorXd held_action_;
+  int option_ = -1;  // of the last action received (the markers' colour)
   uint64_t step_ns_ = 0;
   // Simulated time in steps, never reset. It starts at one step: ROS reads
   // a zero stamp as unset, and a policy's answer to a zero-stamped first
@@ -450,6 +479,7 @@ class SimNode {
 
   ros::Publisher observation_pub_;
   ros::Publisher joint_state_pub_;
+  ros::Publisher marker_pub_;
   ros::Publisher clock_pub_;
   ros::Subscriber action_sub_;
   ros::ServiceServer reset_srv_;

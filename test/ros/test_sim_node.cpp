@@ -13,6 +13,7 @@
 #include <std_srvs/SetBool.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <atomic>
 #include <cmath>
@@ -24,6 +25,7 @@
 #include <utility>
 
 #include "../command.h"
+#include "hairl/core/option_colours.h"
 #include "ros_test_helpers.h"
 
 namespace {
@@ -212,6 +214,48 @@ TEST_F(Lockstep, TopicsCarryObservationsJointStatesAndTf) {
   const auto torso = tf_buffer.lookupTransform("world", "torso", ros::Time(0));
   EXPECT_NEAR(torso.transform.translation.z, 1.25, 0.1);
   EXPECT_TRUE(tf_buffer.canTransform("world", "foot", ros::Time(0)));
+}
+
+// RViz's view: every geom (Hopper: the floor and four capsules, each a
+// cylinder and two caps), the robot in the colour of the option of the
+// action it runs, that option's name, and a `robot` frame to follow.
+TEST_F(Lockstep, SceneMarkersShowTheRobotInItsOptionsColour) {
+  Latest<visualization_msgs::MarkerArray> markers(nh, "scene_markers");
+  tf2_ros::Buffer tf_buffer;
+  tf2_ros::TransformListener listener(tf_buffer);
+  ros::Publisher actions = nh.advertise<hairl::Action>("action", 10);
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  ASSERT_TRUE(wait_for([&] { return markers.sub.getNumPublishers() > 0; }));
+  hairl::Action a = action_of({0.0, 0.0, 0.0});
+  a.option = 2;
+  auto says_option_2 = [&] {
+    const auto m = markers.get();
+    return m && !m->markers.empty() && m->markers.back().text == "option 2";
+  };
+  ASSERT_TRUE(wait_for([&] {
+    actions.publish(a);
+    return says_option_2();
+  }));
+  const auto m = markers.get();
+  ASSERT_EQ(m->markers.size(), 14u);  // 13 parts and the text
+  const hairl::Colour c = hairl::option_colour(2);
+  EXPECT_EQ(m->markers[0].ns, "geoms");
+  EXPECT_EQ(m->markers[0].header.frame_id, "world");
+  EXPECT_NE(m->markers[0].color.g, c.g);  // the floor keeps its colour
+  for (size_t i = 1; i < 13; ++i) {
+    EXPECT_FLOAT_EQ(m->markers[i].color.g, c.g) << i;
+    EXPECT_FLOAT_EQ(m->markers[i].color.r, c.r) << i;
+  }
+  ASSERT_TRUE(wait_for([&] {
+    return tf_buffer.canTransform("world", "robot", ros::Time(0)) &&
+           tf_buffer.canTransform("world", "torso", ros::Time(0));
+  }));
+  const auto robot = tf_buffer.lookupTransform("world", "robot", ros::Time(0));
+  const auto torso = tf_buffer.lookupTransform("world", "torso", ros::Time(0));
+  EXPECT_NEAR(robot.transform.translation.z, torso.transform.translation.z,
+              0.2);
+  EXPECT_DOUBLE_EQ(robot.transform.rotation.w, 1.0);
 }
 
 TEST_F(Lockstep, AnUnansweredObservationIsRepeated) {
