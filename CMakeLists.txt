@@ -34,7 +34,7 @@ get_target_property(mujoco_INCLUDE_DIRS mujoco::mujoco INTERFACE_INCLUDE_DIRECTO
 get_target_property(mujoco_LIBRARIES mujoco::mujoco IMPORTED_LOCATION_NONE)
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES hairl_core hairl_learning hairl_ros
+  LIBRARIES hairl_core hairl_learning hairl_ros hairl_viz
   CATKIN_DEPENDS roscpp std_msgs std_srvs sensor_msgs geometry_msgs
                  rosgraph_msgs tf2_ros visualization_msgs message_runtime
   DEPENDS mujoco EIGEN3)
@@ -117,7 +117,7 @@ target_link_libraries(hairl_demos hairl_ros)
 # sourced, so that every README command works as written; nodes stay under
 # lib/hairl for rosrun and launch files.
 set(hairl_tools hairl_import hairl_demos hairl_train hairl_evaluate
-  compose_antpush_expert)
+  hairl_render compose_antpush_expert)
 
 # Nodes: translation between ROS and the core, nothing more.
 add_executable(sim_node src/nodes/sim_node.cpp)
@@ -176,6 +176,17 @@ target_link_libraries(hairl_train hairl_ros hairl_learning)
 target_compile_definitions(hairl_train PRIVATE
   HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
+# Offscreen pictures and videos (OSMesa, ffmpeg): apart, so that nothing
+# else links OpenGL.
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+add_library(hairl_viz src/viz/offscreen_renderer.cpp src/viz/video_writer.cpp)
+target_link_libraries(hairl_viz PUBLIC hairl_core PRIVATE ${OSMESA_LIBRARY})
+
+add_executable(hairl_render src/tools/hairl_render.cpp)
+target_link_libraries(hairl_render hairl_viz hairl_learning)
+target_compile_definitions(hairl_render PRIVATE
+  HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+
 add_executable(hairl_evaluate src/tools/hairl_evaluate.cpp)
 target_include_directories(hairl_evaluate PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_evaluate hairl_ros hairl_learning)
@@ -202,7 +213,7 @@ add_custom_command(TARGET train_expert POST_BUILD
 install(CODE "execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink
   \${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/train_expert
   \${CMAKE_INSTALL_PREFIX}/${CATKIN_GLOBAL_BIN_DESTINATION}/train_expert)")
-install(TARGETS hairl_core hairl_learning hairl_ros hairl_bench_demos demo_recorder trainer_node
+install(TARGETS hairl_core hairl_learning hairl_ros hairl_viz hairl_bench_demos demo_recorder trainer_node
   sim_node policy_node hairl_bench
   hairl_bench_options hairl_bench_policy hairl_bench_ros sim_demo
   train_expert watch_episodes
@@ -255,6 +266,10 @@ if(CATKIN_ENABLE_TESTING)
   # A precompiled header serves only targets with the same flags and
   # definitions (-fPIC vs -fPIE, the test paths): each target has its own.
   target_precompile_headers(test_learning PRIVATE <torch/torch.h>)
+
+  catkin_add_gtest(test_viz test/unit/test_render.cpp test/unit/main.cpp)
+  target_link_libraries(test_viz hairl_viz)
+  target_compile_definitions(test_viz PRIVATE ${test_definitions})
 
   catkin_add_gtest(test_demos test/unit/test_demo_bag.cpp test/unit/main.cpp)
   target_include_directories(test_demos PRIVATE ${catkin_INCLUDE_DIRS})

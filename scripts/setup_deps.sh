@@ -15,7 +15,7 @@ packages=(
   python3-rosgraph-msgs libvisualization-msgs-dev python3-visualization-msgs
   libeigen3-dev libgtest-dev libyaml-cpp-dev libmujoco-dev libqhull-dev libgl-dev
   libtorch-dev libopenblas0-pthread zlib1g-dev gnuplot-nox
-  rviz xvfb ffmpeg
+  rviz xvfb ffmpeg libosmesa6-dev
   cmake g++ make clang-format catkin-lint
 )
 

@@ -48,7 +48,8 @@ double EpisodeStats::max() const {
 EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                              std::shared_ptr<const Task> task, int64_t episodes,
                              uint64_t seed, ActMode mode,
-                             std::vector<DemoEpisode>* record) {
+                             std::vector<DemoEpisode>* record,
+                             const EpisodeObserver& observe) {
   if (episodes < 1 || episodes > kMaxEvaluationEpisodes) {
     throw std::invalid_argument("episodes is " + std::to_string(episodes) +
                                 "; expected 1 to " +
@@ -60,6 +61,7 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
   for (int e = 0; e < episodes; ++e) {
     envs.push_back(std::make_unique<Env>(model, task, seed));
     envs.back()->reset(derive_seed(seed, e));
+    if (observe) observe(e, *envs.back(), -1, 0.0);
   }
   const int obs_size = envs.front()->observation_size();
   const int act_size = envs.front()->action_size();
@@ -114,6 +116,13 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
             static_cast<int>(a.option[r].item<int64_t>()));
       }
       const EnvStep step = envs[e]->step(action);
+      if (observe) {
+        const int option =
+            policy.num_options() > 1
+                ? static_cast<int>(a.option.data_ptr<int64_t>()[r])
+                : -1;
+        observe(e, *envs[e], option, step.reward);
+      }
       if (record) rewards[e].push_back(step.reward);
       terminated[e] = step.terminated;
       stats.returns[e] += step.reward;
@@ -153,7 +162,8 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
 CheckpointEvaluation evaluate_checkpoint(const std::string& path,
                                          const std::string& model_dir,
                                          int64_t episodes, uint64_t seed,
-                                         ActMode mode, bool record) {
+                                         ActMode mode, bool record,
+                                         const EpisodeObserver& observe) {
   const PolicyCheckpoint checkpoint = load_policy(path);
   std::shared_ptr<const Task> task = make_task(checkpoint.task);
   ModelPtr model = load_model(model_dir + "/" + task->model_file());
@@ -167,7 +177,7 @@ CheckpointEvaluation evaluate_checkpoint(const std::string& path,
   result.episodes.action_size = checkpoint.policy->action_size();
   result.stats =
       evaluate_policy(*checkpoint.policy, model, task, episodes, seed, mode,
-                      record ? &result.episodes.episodes : nullptr);
+                      record ? &result.episodes.episodes : nullptr, observe);
   return result;
 }
 

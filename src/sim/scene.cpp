@@ -19,6 +19,15 @@ std::vector<bool> actuated_roots(const mjModel& model) {
 
 }  // namespace
 
+std::vector<bool> robot_geoms(const mjModel& model) {
+  const std::vector<bool> actuated = actuated_roots(model);
+  std::vector<bool> robot(model.ngeom);
+  for (int g = 0; g < model.ngeom; ++g) {
+    robot[g] = actuated[model.body_rootid[model.geom_bodyid[g]]];
+  }
+  return robot;
+}
+
 int robot_body(const mjModel& model) {
   const std::vector<bool> actuated = actuated_roots(model);
   for (int b = 1; b < model.nbody; ++b) {
@@ -28,7 +37,7 @@ int robot_body(const mjModel& model) {
 }
 
 std::vector<ScenePart> scene_parts(const mjModel& model, const mjData& data) {
-  const std::vector<bool> actuated = actuated_roots(model);
+  const std::vector<bool> robot = robot_geoms(model);
   std::vector<ScenePart> parts;
   for (int g = 0; g < model.ngeom; ++g) {
     const float* rgba = model.geom_rgba + 4 * g;
@@ -42,7 +51,7 @@ std::vector<ScenePart> scene_parts(const mjModel& model, const mjData& data) {
     mju_mat2Quat(quat, mat);
     part.orientation = {quat[0], quat[1], quat[2], quat[3]};
     std::copy_n(rgba, 4, part.rgba.begin());
-    part.robot = actuated[model.body_rootid[model.geom_bodyid[g]]];
+    part.robot = robot[g];
     switch (model.geom_type[g]) {
       case mjGEOM_PLANE: {
         auto side = [](mjtNum half) {

@@ -13,9 +13,9 @@ namespace hairl {
 namespace {
 
 TEST(Tools, EveryCommandTheReadmeNamesIsOnPath) {
-  for (const char* tool :
-       {"hairl_train", "hairl_evaluate", "train_expert",
-        "compose_antpush_expert", "hairl_import", "hairl_demos"}) {
+  for (const char* tool : {"hairl_train", "hairl_evaluate", "train_expert",
+                           "compose_antpush_expert", "hairl_import",
+                           "hairl_demos", "hairl_render"}) {
     SCOPED_TRACE(tool);
     // Without arguments each prints its usage and exits with 2; a shell
     // that cannot find it exits with 127.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,12 +38,18 @@ constexpr int kMaxEvaluationEpisodes = 10000;
 // generator of its own, seeded by `seed` (a training run's random stream is
 // left alone). Actions are clipped to the
 // control range, as in training. With `record`, the episodes (observations,
-// the actions sent, options, rewards) are appended to it. Throws
+// the actions sent, options, rewards) are appended to it. `observe` sees
+// episode e's environment after its reset (option -1, reward 0) and after
+// each step (the option that chose the action, -1 for a flat policy; the
+// reward). Throws
 // std::invalid_argument for `episodes` outside 1..kMaxEvaluationEpisodes.
+using EpisodeObserver =
+    std::function<void(int episode, const Env& env, int option, double reward)>;
 EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                              std::shared_ptr<const Task> task, int64_t episodes,
                              uint64_t seed, ActMode mode,
-                             std::vector<DemoEpisode>* record = nullptr);
+                             std::vector<DemoEpisode>* record = nullptr,
+                             const EpisodeObserver& observe = {});
 
 // A policy file evaluated on the task it was trained for.
 struct CheckpointEvaluation {
@@ -57,6 +64,7 @@ struct CheckpointEvaluation {
 CheckpointEvaluation evaluate_checkpoint(const std::string& path,
                                          const std::string& model_dir,
                                          int64_t episodes, uint64_t seed,
-                                         ActMode mode, bool record);
+                                         ActMode mode, bool record,
+                                         const EpisodeObserver& observe = {});
 
 }  // namespace hairl

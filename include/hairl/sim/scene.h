@@ -31,6 +31,9 @@ inline constexpr double kUnboundedPlaneSize = 40.0;
 // bounding spheres.
 std::vector<ScenePart> scene_parts(const mjModel& model, const mjData& data);
 
+// Which geoms are the robot's (on an actuated body tree), by geom id.
+std::vector<bool> robot_geoms(const mjModel& model);
+
 // The robot's root body (the first on an actuated tree); 0 (the world) for a
 // model without actuators.
 int robot_body(const mjModel& model);
