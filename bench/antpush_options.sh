@@ -20,7 +20,7 @@ gnuplot <<GNUPLOT
 set terminal pngcairo size 1200,620
 set output "$png"
 set datafile separator ","
-set multiplot layout 1,2 title "AntPush, top down: $(basename "$policy") ($summary)"
+set multiplot layout 1,2 title "AntPush, top down: $(basename "$policy") ($summary)" noenhanced
 set size ratio -1
 set xrange [-12:12]; set yrange [-4:20]
 set xlabel "x (m)"; set ylabel "y (m)"

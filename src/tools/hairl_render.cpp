@@ -9,6 +9,7 @@
 // other; the robot takes its option's colour and the overlay says the
 // option, the step and the return so far. --frames also writes each frame
 // as a PNG into DIR.
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <string>
@@ -111,12 +112,11 @@ int main(int argc, char** argv) {
         const Snapshot& s = steps[e][t];
         std::copy(s.qpos.begin(), s.qpos.end(), data->qpos);
         mj_forward(model.get(), data);
-        char text[160];
-        std::snprintf(text, sizeof(text),
-                      "%s%s\nepisode %lld  step %zu\nreturn %.1f",
-                      s.option >= 0 ? "option " : "",
-                      s.option >= 0 ? std::to_string(s.option).c_str() : "",
-                      static_cast<long long>(e), t, s.episode_return);
+        const std::string text =
+            (s.option >= 0 ? "option " + std::to_string(s.option) + "\n"
+                           : std::string()) +
+            "episode " + std::to_string(e) + "  step " + std::to_string(t) +
+            "\nreturn " + std::to_string(std::lround(s.episode_return));
         video.add(renderer.render(*data, {s.option, text}));
       }
     }
