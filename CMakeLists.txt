@@ -137,7 +137,8 @@ add_dependencies(demo_recorder ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(trainer_node src/nodes/trainer_node.cpp)
 target_include_directories(trainer_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(trainer_node hairl_ros hairl_learning ${catkin_LIBRARIES})
+target_link_libraries(trainer_node hairl_ros hairl_learning hairl_viz
+  ${catkin_LIBRARIES})
 add_dependencies(trainer_node ${PROJECT_NAME}_generate_messages_cpp)
 
 # Benchmarks (make bench).
@@ -179,7 +180,8 @@ target_compile_definitions(hairl_train PRIVATE
 # Offscreen pictures and videos (OSMesa, ffmpeg): apart, so that nothing
 # else links OpenGL.
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
-add_library(hairl_viz src/viz/offscreen_renderer.cpp src/viz/video_writer.cpp)
+add_library(hairl_viz src/viz/episode_film.cpp src/viz/offscreen_renderer.cpp
+  src/viz/video_writer.cpp)
 target_link_libraries(hairl_viz PUBLIC hairl_core PRIVATE ${OSMESA_LIBRARY})
 
 add_executable(hairl_render src/tools/hairl_render.cpp)

@@ -16,6 +16,7 @@
   <arg name="config" default="$(find hairl)/config/hairl.yaml" doc="algorithm configuration"/>
   <arg name="eval_episodes" default="0" doc="episodes of the final evaluation; 0 = the config's final_episodes (20)"/>
   <arg name="exit_when_done" default="true" doc="end the launch when the run ends (false: keep serving ~train and ~evaluate)"/>
+  <arg name="video" default="true" doc="film one deterministic episode of the final policy into OUTPUT/final.mp4, named in the final report"/>
 
   <!-- Not required="true": at the run's end the node ends the launch
        itself (hairl/ros/launch_end.h), without roslaunch's red "REQUIRED
@@ -31,6 +32,7 @@
     <param name="output" value="$(arg output)"/>
     <param name="eval_episodes" value="$(arg eval_episodes)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
+    <param name="final_video" value="$(arg video)"/>
     <param name="autostart" value="true"/>
     <param name="resume" value="$(arg resume)"/>
   </node>

@@ -26,6 +26,9 @@
 #include "hairl/ros/demo_recording.h"
 #include "hairl/ros/launch_end.h"
 #include "hairl/ros/params.h"
+#include "hairl/sim/model.h"
+#include "hairl/sim/task.h"
+#include "hairl/viz/episode_film.h"
 
 namespace {
 
@@ -72,6 +75,7 @@ class Training {
           " (0: the config's final_episodes)");
     }
     exit_when_done_ = hairl::param(pnh, "exit_when_done", false);
+    final_video_ = hairl::param(pnh, "final_video", false);
     // Latched: `rostopic echo -n1 ~progress` after a run gets its end.
     progress_pub_ =
         pnh.advertise<hairl::TrainProgress>("progress", 100, /*latch=*/true);
@@ -214,6 +218,16 @@ class Training {
             *trainer, trainer->report(eval_episodes_ > 0
                                           ? eval_episodes_
                                           : trainer->config().final_episodes));
+        if (final_video_) {
+          const std::string video = trainer->files().folder + "/final.mp4";
+          try {
+            evaluate(trainer->files().policy, 1, trainer->config().seed,
+                     hairl::ActMode::kDeterministic, "", video);
+            message += "\n  video      " + video;
+          } catch (const std::exception& e) {
+            message += "\n  (no video: " + std::string(e.what()) + ")";
+          }
+        }
       } else {
         message = "stopped at iteration " +
                   std::to_string(trainer->iteration()) +
@@ -330,6 +344,36 @@ class Training {
     return true;
   }
 
+  // Evaluates a checkpoint; with `bag`, writes the episodes there as demos,
+  // with `video`, films them (hairl_render's film, 640x480, tracking).
+  hairl::CheckpointEvaluation evaluate(const std::string& path,
+                                       int64_t episodes, uint64_t seed,
+                                       hairl::ActMode mode,
+                                       const std::string& bag,
+                                       const std::string& video) const {
+    hairl::EpisodeFilm film(video.empty() ? 0 : static_cast<int>(episodes));
+    hairl::EpisodeObserver film_it;
+    if (!video.empty()) {
+      film_it = [&film](int e, const hairl::Env& env, int option,
+                        double reward) {
+        film.add(e, env.model(), env.data(), option, reward);
+      };
+    }
+    const hairl::CheckpointEvaluation evaluation = hairl::evaluate_checkpoint(
+        path, models_dir(), episodes, seed, mode, !bag.empty(), film_it);
+    if (!bag.empty()) {
+      hairl::write_demo_bag(bag, evaluation.episodes, evaluation.control_period,
+                            "evaluation of " + path);
+    }
+    if (!video.empty()) {
+      const hairl::ModelPtr model = hairl::load_model(
+          models_dir() + "/" +
+          hairl::make_task(evaluation.episodes.task)->model_file());
+      film.write(*model, evaluation.control_period, {}, video);
+    }
+    return evaluation;
+  }
+
   bool on_evaluate(hairl::Evaluate::Request& req,
                    hairl::Evaluate::Response& res) {
     res.success = false;
@@ -347,14 +391,9 @@ class Training {
                                     ? hairl::ActMode::kSampledOptions
                                     : hairl::ActMode::kDeterministic;
     try {
-      const hairl::CheckpointEvaluation evaluation = hairl::evaluate_checkpoint(
-          path, models_dir(), episodes, seed, mode, !req.bag.empty());
+      const hairl::CheckpointEvaluation evaluation =
+          evaluate(path, episodes, seed, mode, req.bag, req.video);
       const hairl::EpisodeStats& stats = evaluation.stats;
-      if (!req.bag.empty()) {
-        hairl::write_demo_bag(req.bag, evaluation.episodes,
-                              evaluation.control_period,
-                              "evaluation of " + path);
-      }
       res.mean = stats.mean();
       res.std = stats.std();
       res.min = stats.min();
@@ -370,6 +409,7 @@ class Training {
                     res.min, res.max);
       res.message = text;
       if (!req.bag.empty()) res.message += "; episodes in " + req.bag;
+      if (!req.video.empty()) res.message += "; video " + req.video;
     } catch (const std::exception& e) {
       res.message = e.what();
     }
@@ -383,6 +423,7 @@ class Training {
   bool exit_when_done_ = false;
   std::atomic<bool> running_{false}, stop_{false}, failed_{false};
   std::string run_id_, last_policy_;
+  bool final_video_ = false;
   std::thread worker_;
   ros::Publisher progress_pub_;
   ros::ServiceServer train_srv_, stop_srv_, evaluate_srv_;

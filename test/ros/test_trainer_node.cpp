@@ -104,9 +104,14 @@ TEST(TrainerNode, TheLaunchedRunPublishesProgressAndLeavesItsFiles) {
   EXPECT_EQ(messages.back().iteration, 4);
   EXPECT_TRUE(messages.back().success) << messages.back().message;
   EXPECT_NE(messages.back().message.find("policy.pt"), std::string::npos);
+  // The final report names the final policy's video.
+  EXPECT_NE(messages.back().message.find("video      " + run + "/final.mp4"),
+            std::string::npos)
+      << messages.back().message;
   EXPECT_GT(messages.front().env_steps, 0u);
-  for (const char* file : {"/policy.pt", "/best.pt", "/state.pt",
-                           "/metrics.csv", "/curve.png", "/result.yaml"}) {
+  for (const char* file :
+       {"/policy.pt", "/best.pt", "/state.pt", "/metrics.csv", "/curve.png",
+        "/result.yaml", "/final.mp4"}) {
     EXPECT_TRUE(exists(run + file)) << run + file;
   }
   std::ifstream csv(run + "/metrics.csv");
@@ -133,6 +138,24 @@ TEST(TrainerNode, EvaluatesTheRunsPolicyAndRecordsABag) {
   EXPECT_EQ(recorded.episodes[0].length(), srv.response.lengths[0]);
   EXPECT_NEAR(recorded.episodes[0].total_reward(), srv.response.returns[0],
               1e-6);
+  // And filmed: both episodes from their resets, every third step.
+  srv.request.bag = "";
+  srv.request.video = root + "/evaluation.mp4";
+  ASSERT_TRUE(ros::service::call("/trainer_node/evaluate", srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  EXPECT_NE(srv.response.message.find("video " + srv.request.video),
+            std::string::npos);
+  const auto probe = hairl::test::run_command(
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=width,height,nb_read_frames -of csv=p=0 " +
+      srv.request.video);
+  const int skip = 3;  // Hopper's 125 steps a second, filmed at 41.7
+  EXPECT_EQ(probe.output,
+            "640,480," +
+                std::to_string((srv.response.lengths[0] + skip) / skip +
+                               (srv.response.lengths[1] + skip) / skip) +
+                "\n");
+  srv.request.video = "";
   // Options sampled with mean actions: the message names the mode.
   srv.request.sample_options = true;
   srv.request.bag = "";
