@@ -39,7 +39,7 @@ airl_reward: d
 # the weight of the policy's own entropy (the paper and reference: 1).
 # At 1, once the std bound falls D tells the samples apart by log pi alone,
 # the accuracy gate closes and the policy optimises a frozen f. At 0.1 the
-# discriminator keeps training; measured on Hopper (README), seeds 0/1/2
+# discriminator keeps training; measured on Hopper (bench/results/README.md), seeds 0/1/2
 # ended at 3,331 / 3,390 / 3,305 (tau 1: 3,284 / 1,979 / 2,815).
 airl_temperature: 0.1
 # tau_H, the same weight for the high level's log pi: D = exp f / (exp f +
@@ -57,7 +57,7 @@ airl_option_temperature: 1.0
 # 30-59 % of two actuators' steps, and under "sampled" a policy whose mean
 # sits anywhere past a bound (executing the same action) has a low density at
 # the expert's clipped action, which lets D tell the expert by log pi alone.
-# Measured mixed on Hopper (README): seed 1 ended at 3,164 (sampled: 1,979),
+# Measured mixed on Hopper (bench/results/README.md): seed 1 ended at 3,164 (sampled: 1,979),
 # seeds 0 and 2 did worse than sampled by iterations 1,000 and 750; Walker2d
 # seed 1 still stood.
 airl_log_pi: sampled
@@ -66,10 +66,10 @@ airl_log_pi: sampled
 # evaluation takes the argmax option, and an SA high level whose switches
 # each have a probability below one half never switches under it: it locks
 # into one option, which the low level never trained to hold (Hopper seed 1:
-# sampled 3,314, argmax 2,243; README). These environments train the low
+# sampled 3,314, argmax 2,243; bench/results/README.md). These environments train the low
 # level on the option sequences the argmax makes. 0: none (the paper).
 # Measured at 2 on Hopper: seed 2 ended at 3,354 (default 2,815), seeds 0 and
-# 1 decayed earlier than the default (README).
+# 1 decayed earlier than the default (bench/results/README.md).
 argmax_option_envs: 0
 # Learn the reward of the absorbing state that follows a termination (Kostrikov
 # et al., Discriminator-Actor-Critic, 2019): the discriminator scores it like
@@ -104,7 +104,7 @@ discriminator_max_accuracy: 0.8
 # AIRL's D = exp f / (exp f + pi) tells the samples apart by log pi alone once
 # the policy's std is small or its actions drift, so the d gate closes with f
 # learning nothing; d_and_f keeps f learning until f itself separates them.
-# Measured (README): with d_and_f the discriminator trained every update and
+# Measured (bench/results/README.md): with d_and_f the discriminator trained every update and
 # won instead (accuracy 0.98 / 0.99, mean d 0.02): Hopper seed 1 ended at
 # 2,626 (d: 1,979) with lower training returns, Walker2d seed 1 still stood.
 # (f alone would not do as a gate: on Hopper f separated 92 % at iteration 37
@@ -130,7 +130,7 @@ bc_lr: 1.0e-3
 # cloning) or its means only (false: the std stays where it starts). Fitted,
 # the std shrinks to the demos' small residual and AIRL's -log pi reward
 # drives it back to its bound within ~30 iterations, with PPO KL spikes of
-# 0.2-1.2 that break the cloned gait. false measured mixed (README): Walker2d
+# 0.2-1.2 that break the cloned gait. false measured mixed (bench/results/README.md): Walker2d
 # seed 1 walked instead of standing (3,292 against 979 at iteration 210), but
 # Hopper seed 0 fell into a trap of its own (training returns ~1,500 from
 # iteration 600, against the default's ~3,100).
@@ -140,7 +140,7 @@ bc_pretrain_epochs: 20    # behaviour-cloning epochs before adversarial training
 # adversarial algo (the low level's means and the high level, on the
 # E-step's labels, with bc_lr; the std is left to AIRL's -log pi reward).
 # A regulariser that keeps the policy near the demos while the reward is
-# learned; 0: none (the paper). Measured at 1 on Hopper (README): the
+# learned; 0: none (the paper). Measured at 1 on Hopper (bench/results/README.md): the
 # deterministic policy becomes BC's (seed 1: 3,333-3,477 over iterations
 # 500-1,500) while the discriminator is defeated (expert accuracy 0.00: the
 # cloned means put the expert's actions where log pi is highest).
