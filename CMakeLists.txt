@@ -71,6 +71,7 @@ add_library(hairl_learning
   src/io/metrics.cpp
   src/il/estep.cpp
   src/il/label_agreement.cpp
+  src/il/run_summary.cpp
   src/il/trainer.cpp
   src/nn/antpush_expert.cpp
   src/nn/discriminator.cpp

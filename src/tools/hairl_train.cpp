@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "arguments.h"
+#include "hairl/il/run_summary.h"
 #include "hairl/il/trainer.h"
 #include "hairl/ros/demo_bag.h"
 
@@ -164,19 +165,8 @@ int main(int argc, char** argv) {
     }
     const hairl::Trainer::Report report =
         trainer->report(trainer->config().final_episodes);
-    const hairl::EpisodeStats& final_eval = report.deterministic;
-    std::printf(
-        "hairl_train done: final policy %.1f +- %.1f (min %.1f, max %.1f) over "
-        "%zu episodes; demos %.1f; best evaluation %.1f\n"
-        "  policy  %s\n  metrics %s\n  curve   %s\n",
-        final_eval.mean(), final_eval.std(), final_eval.min(), final_eval.max(),
-        final_eval.returns.size(), trainer->demo_return(),
-        trainer->best_return(), trainer->files().policy.c_str(),
-        trainer->files().metrics.c_str(), trainer->files().curve.c_str());
-    if (!report.sampled_options.returns.empty()) {
-      std::printf("  options sampled, mean actions: %.1f +- %.1f\n",
-                  report.sampled_options.mean(), report.sampled_options.std());
-    }
+    std::printf("hairl_train: %s\n",
+                hairl::run_summary(*trainer, report).c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hairl_train: %s\n", e.what());
     return 1;
