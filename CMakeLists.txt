@@ -96,8 +96,9 @@ target_link_libraries(hairl_learning PUBLIC hairl_core ${TORCH_LIBRARIES}
 target_precompile_headers(hairl_learning PRIVATE <torch/torch.h>)
 
 # The ROS adapter: demonstration bags (rosbag, no master needed).
-add_library(hairl_ros src/ros/demo_bag.cpp src/ros/demo_recording.cpp
-  src/ros/launch_end.cpp src/ros/scene_markers.cpp)
+add_library(hairl_ros src/ros/bag_contents.cpp src/ros/bag_poses.cpp
+  src/ros/demo_bag.cpp src/ros/demo_recording.cpp src/ros/launch_end.cpp
+  src/ros/scene_markers.cpp)
 target_include_directories(hairl_ros PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_ros PUBLIC hairl_core ${catkin_LIBRARIES})
 add_dependencies(hairl_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -186,7 +187,7 @@ add_library(hairl_viz src/viz/episode_film.cpp src/viz/offscreen_renderer.cpp
 target_link_libraries(hairl_viz PUBLIC hairl_core PRIVATE ${OSMESA_LIBRARY})
 
 add_executable(hairl_render src/tools/hairl_render.cpp)
-target_link_libraries(hairl_render hairl_viz hairl_learning)
+target_link_libraries(hairl_render hairl_viz hairl_ros hairl_learning)
 target_compile_definitions(hairl_render PRIVATE
   HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 

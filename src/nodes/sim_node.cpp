@@ -127,7 +127,7 @@ class SimNode {
     hairl::ModelPtr model = hairl::load_model(settings_.model_path);
     env_ = std::make_unique<hairl::Env>(model, task, settings_.seed);
     poses_ = std::make_unique<hairl::PoseReader>(model);
-    joints_ = hairl::scalar_joints(*model);
+    joints_ = hairl::joint_variables(*model);
     step_ns_ = static_cast<uint64_t>(std::llround(env_->dt() * 1e9));
     publish_clock_ = hairl::param(nh, "/use_sim_time", false);
 
@@ -259,8 +259,10 @@ class SimNode {
       for (const auto& joint : joints_) {
         joints.name.push_back(joint.name);
         joints.position.push_back(data.qpos[joint.qpos_address]);
-        joints.velocity.push_back(data.qvel[joint.dof_address]);
-        joints.effort.push_back(data.qfrc_actuator[joint.dof_address]);
+        const bool dof = joint.dof_address >= 0;
+        joints.velocity.push_back(dof ? data.qvel[joint.dof_address] : 0.0);
+        joints.effort.push_back(dof ? data.qfrc_actuator[joint.dof_address]
+                                    : 0.0);
       }
       joint_state_pub_.publish(joints);
     }
@@ -456,7 +458,7 @@ class SimNode {
   Settings settings_;
   std::unique_ptr<hairl::Env> env_;
   std::unique_ptr<hairl::PoseReader> poses_;
-  std::vector<hairl::ScalarJoint> joints_;
+  std::vector<hairl::JointVariable> joints_;
   std::mutex mutex_;  // guards env_, poses_, ticks_, held_action_
   Eigen::VectorXd held_action_;
   int option_ = -1;  // of the last action received (the markers' colour)

@@ -37,7 +37,31 @@ DemoRecording::DemoRecording(const std::string& bag, const DemoInfo& info,
 
 bool DemoRecording::add(const Observation& observation) {
   if (done()) return false;
-  writer_.write(receive_time(), observation);
+  if (holding() && !observation.terminated && !observation.truncated) {
+    held_.push_back({receive_time(), observation});
+    return false;
+  }
+  release_held();
+  return record(receive_time(), observation);
+}
+
+void DemoRecording::release_held() {
+  std::vector<Held> held = std::move(held_);
+  held_.clear();
+  for (const Held& h : held) {
+    if (const auto* o = std::get_if<Observation>(&h.msg)) {
+      record(h.time, *o);
+    } else if (const auto* j = std::get_if<sensor_msgs::JointState>(&h.msg)) {
+      writer_.write(h.time, *j);
+    } else {
+      writer_.write(h.time, std::get<rosgraph_msgs::Clock>(h.msg));
+    }
+  }
+}
+
+bool DemoRecording::record(const ros::Time& time,
+                           const Observation& observation) {
+  writer_.write(time, observation);
   if (observation.step == 0) started_[observation.episode].clear();
   const auto episode = started_.find(observation.episode);
   if (episode == started_.end()) return false;
@@ -106,11 +130,21 @@ bool DemoRecording::add(const Action& action) {
 }
 
 void DemoRecording::add(const sensor_msgs::JointState& joints) {
-  if (!done()) writer_.write(receive_time(), joints);
+  if (done()) return;
+  if (holding()) {
+    held_.push_back({receive_time(), joints});
+  } else {
+    writer_.write(receive_time(), joints);
+  }
 }
 
 void DemoRecording::add(const rosgraph_msgs::Clock& clock) {
-  if (!done()) writer_.write(receive_time(), clock);
+  if (done()) return;
+  if (holding()) {
+    held_.push_back({receive_time(), clock});
+  } else {
+    writer_.write(receive_time(), clock);
+  }
 }
 
 }  // namespace hairl

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <unordered_map>
 #include <utility>
 
 namespace hairl {
@@ -21,16 +22,60 @@ ModelPtr load_model(const std::string& path) {
       model, [](const mjModel* m) { mj_deleteModel(const_cast<mjModel*>(m)); });
 }
 
-std::vector<ScalarJoint> scalar_joints(const mjModel& model) {
-  std::vector<ScalarJoint> joints;
+std::vector<JointVariable> joint_variables(const mjModel& model) {
+  std::vector<JointVariable> variables;
   for (int j = 0; j < model.njnt; ++j) {
-    const int type = model.jnt_type[j];
-    if (type != mjJNT_HINGE && type != mjJNT_SLIDE) continue;
-    const char* name = mj_id2name(&model, mjOBJ_JOINT, j);
-    joints.push_back({name ? name : "joint" + std::to_string(j),
-                      model.jnt_qposadr[j], model.jnt_dofadr[j]});
+    const char* given = mj_id2name(&model, mjOBJ_JOINT, j);
+    const std::string name = given ? given : "joint" + std::to_string(j);
+    const int qpos = model.jnt_qposadr[j], dof = model.jnt_dofadr[j];
+    switch (model.jnt_type[j]) {
+      case mjJNT_HINGE:
+      case mjJNT_SLIDE:
+        variables.push_back({name, qpos, dof});
+        break;
+      case mjJNT_FREE:
+        for (int i = 0; i < 3; ++i) {
+          variables.push_back({name + "/trans_" + "xyz"[i], qpos + i, dof + i});
+        }
+        // MuJoCo's quaternion is (w, x, y, z), after the position.
+        for (int i = 0; i < 3; ++i) {
+          variables.push_back(
+              {name + "/rot_" + "xyz"[i], qpos + 4 + i, dof + 3 + i});
+        }
+        variables.push_back({name + "/rot_w", qpos + 3, -1});
+        break;
+      case mjJNT_BALL:
+        for (int i = 0; i < 3; ++i) {
+          variables.push_back(
+              {name + "/rot_" + "xyz"[i], qpos + 1 + i, dof + i});
+        }
+        variables.push_back({name + "/rot_w", qpos, -1});
+        break;
+    }
   }
-  return joints;
+  return variables;
+}
+
+std::vector<std::string> set_joint_positions(
+    const mjModel& model, const std::vector<std::string>& names,
+    const std::vector<double>& positions, double* qpos) {
+  if (names.size() != positions.size()) {
+    throw std::invalid_argument(
+        "joint state has " + std::to_string(names.size()) + " names and " +
+        std::to_string(positions.size()) + " positions; expected one each");
+  }
+  std::unordered_map<std::string, double> given;
+  for (size_t i = 0; i < names.size(); ++i) given[names[i]] = positions[i];
+  std::vector<std::string> missing;
+  for (const JointVariable& v : joint_variables(model)) {
+    const auto found = given.find(v.name);
+    if (found == given.end()) {
+      missing.push_back(v.name);
+    } else {
+      qpos[v.qpos_address] = found->second;
+    }
+  }
+  return missing;
 }
 
 std::string body_name(const mjModel& model, int id) {

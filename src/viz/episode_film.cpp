@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <utility>
 
 #include "hairl/viz/video_writer.h"
 
@@ -10,11 +11,16 @@ namespace hairl {
 
 void EpisodeFilm::add(int episode, const mjModel& model, const mjData& data,
                       int option, double reward) {
-  std::vector<Snapshot>& steps = steps_.at(episode);
+  const std::vector<Snapshot>& steps = steps_.at(episode);
   const double so_far =
       steps.empty() ? 0.0 : steps.back().episode_return + reward;
-  steps.push_back(
-      {std::vector<double>(data.qpos, data.qpos + model.nq), option, so_far});
+  add(episode, std::vector<double>(data.qpos, data.qpos + model.nq), option,
+      so_far);
+}
+
+void EpisodeFilm::add(int episode, std::vector<double> qpos, int option,
+                      double episode_return) {
+  steps_.at(episode).push_back({std::move(qpos), option, episode_return});
 }
 
 int EpisodeFilm::write(const mjModel& model, double control_period,

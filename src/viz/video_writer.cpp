@@ -2,6 +2,8 @@
 
 #include <sys/wait.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -20,6 +22,7 @@ std::string quoted(const std::string& s) {
 VideoWriter::VideoWriter(const std::string& mp4, int width, int height,
                          double fps, const std::string& frames_dir)
     : mp4_(mp4),
+      partial_(mp4 + ".partial"),
       log_(mp4 + ".ffmpeg.log"),
       frame_bytes_(3 * static_cast<size_t>(width) * height) {
   if (width % 2 || height % 2) {
@@ -31,7 +34,7 @@ VideoWriter::VideoWriter(const std::string& mp4, int width, int height,
   command << "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " << width
           << "x" << height << " -r " << fps
           << " -i - -map 0 -c:v libx264 -pix_fmt yuv420p -preset veryfast "
-          << quoted(mp4);
+          << "-f mp4 " << quoted(partial_);
   if (!frames_dir.empty()) {
     command << " -map 0 " << quoted(frames_dir + "/frame_%05d.png");
   }
@@ -43,7 +46,9 @@ VideoWriter::VideoWriter(const std::string& mp4, int width, int height,
 }
 
 VideoWriter::~VideoWriter() {
-  if (pipe_ != nullptr) pclose(pipe_);
+  if (pipe_ == nullptr) return;
+  pclose(pipe_);  // not closed: an error cut the video short
+  std::remove(partial_.c_str());
 }
 
 void VideoWriter::add(const std::vector<uint8_t>& rgb) {
@@ -67,6 +72,7 @@ void VideoWriter::close() {
   const std::string errors((std::istreambuf_iterator<char>(log)),
                            std::istreambuf_iterator<char>());
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::remove(partial_.c_str());
     throw std::runtime_error(
         "ffmpeg could not write '" + mp4_ + "'" +
         (WIFEXITED(status) && WEXITSTATUS(status) == 127
@@ -74,6 +80,11 @@ void VideoWriter::close() {
              : ": " + errors));
   }
   std::remove(log_.c_str());
+  if (std::rename(partial_.c_str(), mp4_.c_str()) != 0) {
+    std::remove(partial_.c_str());
+    throw std::runtime_error("cannot write '" + mp4_ +
+                             "': " + std::strerror(errno));
+  }
 }
 
 }  // namespace hairl

@@ -477,10 +477,14 @@ TEST_F(AntPushSim, PublishesTheBlocksJointsAndFrame) {
   spinner.start();
   ASSERT_TRUE(wait_for([&] { return joints.count > 0; }));
   const auto js = joints.get();
-  // Eight hinges and the block's two slide joints.
-  ASSERT_EQ(js->name.size(), 10u);
-  EXPECT_EQ(js->name[8], "movable_x_2_2");
-  EXPECT_EQ(js->name[9], "movable_y_2_2");
+  // The torso's free joint as MoveIt's seven variables, eight hinges and
+  // the block's two slide joints: the whole qpos.
+  ASSERT_EQ(js->name.size(), 17u);
+  EXPECT_EQ(js->name[0], "root/trans_x");
+  EXPECT_EQ(js->name[6], "root/rot_w");
+  EXPECT_NEAR(js->position[6], 1.0, 0.2);  // the ant starts upright
+  EXPECT_EQ(js->name[15], "movable_x_2_2");
+  EXPECT_EQ(js->name[16], "movable_y_2_2");
   ASSERT_TRUE(wait_for([&] {
     return tf_buffer.canTransform("world", "movable_2_2", ros::Time(0));
   }));

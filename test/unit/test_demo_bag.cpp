@@ -11,6 +11,7 @@
 #include <set>
 
 #include "../command.h"
+#include "hairl/ros/bag_poses.h"
 #include "hairl/ros/demo_bag.h"
 #include "hairl/ros/demo_recording.h"
 #include "test_helpers.h"
@@ -259,6 +260,9 @@ TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsActionsAreIn) {
   const std::vector<Action> late_last = episode(2, {2}, -1);
   EXPECT_EQ(recording.episodes(), 1);
   EXPECT_FALSE(recording.done());
+  // The next episode starts before the last action is in: held back, and
+  // dropped once that action completes the recording.
+  recording.add(observation(3, 0, false));
   EXPECT_TRUE(recording.add(late_last[0]));
   EXPECT_EQ(recording.episodes(), 2);
   EXPECT_EQ(recording.last_episode().id, 2u);
@@ -273,6 +277,42 @@ TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsActionsAreIn) {
   EXPECT_DOUBLE_EQ(demos.episodes[0].actions(1, 0), -1.0);
   EXPECT_DOUBLE_EQ(demos.episodes[1].actions(2, 0), -2.0);
   EXPECT_EQ(report.unanswered_dropped, 1);  // episode 0
+  EXPECT_EQ(report.incomplete_dropped, 0);  // nothing of episode 3
+}
+
+// Held back after the last wanted episode, the next one's messages are
+// written after all when an action of that episode never comes.
+TEST_F(DemoBagTest, ARecordingWhoseLastActionIsLostTakesTheNextEpisode) {
+  DemoRecording recording(path("lost_last.bag"), info(), 1);
+  const auto step = [&](uint64_t id, int t, bool end, bool answer) {
+    Observation o;
+    o.header.stamp = ros::Time(1.0 + id + t * 0.01);
+    o.episode = id;
+    o.step = t;
+    o.observation.assign(kObs, t);
+    o.terminated = end;
+    const bool completed = recording.add(o);
+    if (answer) {
+      Action a;
+      a.header.stamp = o.header.stamp;
+      a.action.assign(kAct, static_cast<double>(id));
+      recording.add(a);
+    }
+    return completed;
+  };
+  step(1, 0, false, true);
+  step(1, 1, false, false);  // its action is lost
+  step(1, 2, true, false);
+  for (int t = 0; t < 2; ++t) step(2, t, false, true);
+  EXPECT_FALSE(recording.done());
+  EXPECT_TRUE(step(2, 2, true, false));
+  EXPECT_TRUE(recording.done());
+  EXPECT_EQ(recording.skipped(), 1);
+  recording.close();
+  const Demonstrations demos = load_demo_bags({path("lost_last.bag")});
+  ASSERT_EQ(demos.episodes.size(), 1u);
+  EXPECT_EQ(demos.episodes[0].length(), 2);
+  EXPECT_DOUBLE_EQ(demos.episodes[0].actions(0, 0), 2.0);
 }
 
 // A recorder left running for hours keeps only the actions of the episodes
@@ -339,6 +379,66 @@ TEST_F(DemoBagTest, ARestartedRunKeepsActionsLoggedBeforeTheirObservations) {
   EXPECT_EQ(d.episodes[1].length(), 5);
   EXPECT_EQ(d.episodes[1].actions(0, 0), -1000.0);
   EXPECT_EQ(d.episodes[1].actions(4, 0), -(1000.0 + 4));
+}
+
+// Joint states stamped like an episode's observations, encoding (episode,
+// step) in their positions.
+std::vector<Entry> joint_states(uint64_t id, int length, double start) {
+  std::vector<Entry> out;
+  for (int t = 0; t <= length; ++t) {
+    sensor_msgs::JointState j;
+    j.header.stamp = ros::Time(start + t * 0.01);
+    j.name = {"rootx", "root/rot_w"};
+    j.position = {id * 1000.0 + t, 1.0};
+    out.push_back(
+        {start + t * 0.01 + 0.0005,
+         [j](DemoBagWriter& w, const ros::Time& at) { w.write(at, j); }});
+  }
+  return out;
+}
+
+TEST_F(DemoBagTest, PosesComeWithTheirEpisodeOptionAndReturn) {
+  sensor_msgs::JointState stray;  // stamped like no observation: not a step
+  stray.header.stamp = ros::Time(9.0);
+  stray.name = {"rootx"};
+  stray.position = {-1.0};
+  write_bag("poses.bag",
+            join({episode(1, 5, 1.0, 2),
+                  joint_states(1, 5, 1.0),
+                  episode(2, 3, 2.0, 0),
+                  joint_states(2, 3, 2.0),
+                  {{9.0, [stray](DemoBagWriter& w, const ros::Time& at) {
+                      w.write(at, stray);
+                    }}}}));
+  const BagPoses poses = read_bag_poses(path("poses.bag"));
+  EXPECT_EQ(poses.task, "hopper");
+  EXPECT_NEAR(poses.period, 0.01, 1e-6);
+  ASSERT_EQ(poses.episodes.size(), 2u);
+  const BagEpisode& first = poses.episodes[0];
+  EXPECT_EQ(first.episode, 1u);
+  ASSERT_EQ(first.poses.size(), 6u);  // steps 0-5, the terminal state too
+  for (int t = 0; t <= 5; ++t) {
+    const BagPose& p = first.poses[t];
+    EXPECT_EQ(p.names, (std::vector<std::string>{"rootx", "root/rot_w"}));
+    EXPECT_EQ(p.positions[0], 1000.0 + t);
+    EXPECT_EQ(p.option, t < 5 ? 2 : -1) << t;  // no action answers the end
+    EXPECT_EQ(p.episode_return, t) << t;
+  }
+  EXPECT_EQ(poses.episodes[1].poses.size(), 4u);
+  EXPECT_EQ(poses.episodes[1].poses[1].option, 0);
+  EXPECT_EQ(read_bag_poses(path("poses.bag"), 1).episodes.size(), 1u);
+}
+
+TEST_F(DemoBagTest, ABagWithoutPosesIsRefusedByName) {
+  write_bag("no_poses.bag", episode(1, 5, 1.0));
+  try {
+    read_bag_poses(path("no_poses.bag"));
+    FAIL() << "a bag without joint states gave poses";
+  } catch (const DemoBagError& e) {
+    EXPECT_NE(std::string(e.what()).find("no 'joint_states'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(DemoBagTest, BadBagsAreRefusedNamingFileAndProblem) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "hairl/core/random.h"
 #include "hairl/sim/model.h"
@@ -165,6 +167,52 @@ TEST(Models, InitialHeightsAreTheGymOnes) {
     EXPECT_NEAR(data->xpos[3 * 1 + 2], height, 1e-12) << file;
     mj_deleteData(data);
   }
+}
+
+TEST(Models, JointVariablesCarryTheWholeQpos) {
+  // Hopper: one variable per scalar joint, under the joint's name.
+  const ModelPtr hopper = load_model(test::model_path("hopper.xml"));
+  const std::vector<JointVariable> scalar = joint_variables(*hopper);
+  ASSERT_EQ(static_cast<int>(scalar.size()), hopper->nq);
+  EXPECT_EQ(scalar[0].name, "rootx");
+
+  // The ant: its free joint as MoveIt's seven floating-joint variables.
+  const ModelPtr ant = load_model(test::model_path("ant.xml"));
+  const std::vector<JointVariable> variables = joint_variables(*ant);
+  ASSERT_EQ(static_cast<int>(variables.size()), ant->nq);
+  const std::vector<std::string> root = {
+      "root/trans_x", "root/trans_y", "root/trans_z", "root/rot_x",
+      "root/rot_y",   "root/rot_z",   "root/rot_w"};
+  const std::vector<int> qpos = {0, 1, 2, 4, 5, 6, 3};  // MuJoCo: w, x, y, z
+  const std::vector<int> dofs = {0, 1, 2, 3, 4, 5, -1};
+  for (size_t i = 0; i < root.size(); ++i) {
+    EXPECT_EQ(variables[i].name, root[i]);
+    EXPECT_EQ(variables[i].qpos_address, qpos[i]) << root[i];
+    EXPECT_EQ(variables[i].dof_address, dofs[i]) << root[i];
+  }
+  std::vector<int> covered(ant->nq, 0);
+  for (const JointVariable& v : variables) ++covered[v.qpos_address];
+  EXPECT_EQ(covered, std::vector<int>(ant->nq, 1));
+
+  // By name, in any order, back into qpos; what is missing is named.
+  std::vector<double> state(ant->nq), positions;
+  std::vector<std::string> names;
+  for (int i = 0; i < ant->nq; ++i) state[i] = 0.1 * i + 0.05;
+  for (auto v = variables.rbegin(); v != variables.rend(); ++v) {
+    names.push_back(v->name);
+    positions.push_back(state[v->qpos_address]);
+  }
+  std::vector<double> rebuilt(ant->nq, -1.0);
+  EXPECT_TRUE(
+      set_joint_positions(*ant, names, positions, rebuilt.data()).empty());
+  EXPECT_EQ(rebuilt, state);
+  names.pop_back();  // the first variable, root/trans_x
+  positions.pop_back();
+  EXPECT_EQ(set_joint_positions(*ant, names, positions, rebuilt.data()),
+            std::vector<std::string>{"root/trans_x"});
+  positions.pop_back();
+  EXPECT_THROW(set_joint_positions(*ant, names, positions, rebuilt.data()),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -27,6 +27,45 @@ TEST(Tools, EveryCommandTheReadmeNamesIsOnPath) {
   }
 }
 
+// A recorded bag films from its joint_states; one without the robot's free
+// joint, or a setting that cannot render, is refused by name, leaving no
+// video behind.
+TEST(Tools, HairlRenderFilmsABagAndRefusesWhatItCannot) {
+  const std::string dir = HAIRL_MODEL_DIR "/../data/demos/";
+  const std::string mp4 = testing::TempDir() + "/bag_film.mp4";
+  std::remove(mp4.c_str());
+  const test::CommandResult film = test::run_command(
+      "hairl_render " + dir + "hopper.bag " + mp4 + " --size 64x48 2>&1");
+  ASSERT_EQ(film.status, 0) << film.output;
+  // Hopper's 125 steps a second, at most 50 frames a second: every third
+  // pose of the 1,000-step episode and its last state.
+  EXPECT_EQ(test::run_command("ffprobe -v error -count_frames -show_entries "
+                              "stream=nb_read_frames -of csv=p=0 " +
+                              mp4)
+                .output,
+            "334\n");
+  std::remove(mp4.c_str());
+
+  const test::CommandResult bad_size = test::run_command(
+      "hairl_render " + dir + "hopper.bag " + mp4 + " --size 0x48 2>&1");
+  EXPECT_EQ(WEXITSTATUS(bad_size.status), 1) << bad_size.output;
+  EXPECT_NE(bad_size.output.find("--size"), std::string::npos)
+      << bad_size.output;
+  const test::CommandResult bad_camera = test::run_command(
+      "hairl_render " + dir + "hopper.bag " + mp4 + " --camera nowhere 2>&1");
+  EXPECT_EQ(WEXITSTATUS(bad_camera.status), 1) << bad_camera.output;
+  EXPECT_NE(bad_camera.output.find("camera 'nowhere'"), std::string::npos)
+      << bad_camera.output;
+  const test::CommandResult no_bag =
+      test::run_command("hairl_render /nonexistent.bag " + mp4 + " 2>&1");
+  EXPECT_EQ(WEXITSTATUS(no_bag.status), 1) << no_bag.output;
+  EXPECT_NE(no_bag.output.find("/nonexistent.bag"), std::string::npos)
+      << no_bag.output;
+  for (const std::string& left : {mp4, mp4 + ".partial"}) {
+    EXPECT_FALSE(std::ifstream(left).good()) << left << " was left behind";
+  }
+}
+
 // roslaunch LAUNCH ARGS on a master of its own (a free port) with its logs
 // in a scratch ROS_HOME, stopped after two minutes; its output and status.
 test::CommandResult launch(const std::string& launch, const std::string& args,

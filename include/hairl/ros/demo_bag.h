@@ -52,7 +52,7 @@ class DemoBagWriter {
   void write(const ros::Time& time, const DemoInfo& info);
   void write(const ros::Time& time, const Observation& observation);
   void write(const ros::Time& time, const Action& action);
-  // Recorded for users' tools (rqt_bag, rostopic echo -b); not read back.
+  // For users' tools (rqt_bag, rostopic echo -b) and hairl_render's films.
   void write(const ros::Time& time, const sensor_msgs::JointState& joints);
   void write(const ros::Time& time, const rosgraph_msgs::Clock& clock);
   void close();

@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 #include <unordered_set>
+#include <variant>
 #include <vector>
 
 #include "hairl/ros/demo_bag.h"
@@ -81,6 +82,22 @@ class DemoRecording {
   std::set<uint64_t> action_stamps_;
   void forget_actions_before(uint64_t stamp);
   bool unstamped_actions_ = false;  // a controller that cannot be checked so
+
+  // While the last wanted episode waits for its late actions, the next
+  // episode's messages are held back: written only if one of those actions
+  // turns out lost (the next episode then counts instead), so a recording
+  // of N episodes holds no start of an N + 1st.
+  bool holding() const {
+    return wanted_ > 0 && pending_ && finished_ + 1 >= wanted_;
+  }
+  struct Held {
+    ros::Time time;
+    std::variant<Observation, sensor_msgs::JointState, rosgraph_msgs::Clock>
+        msg;
+  };
+  std::vector<Held> held_;
+  void release_held();
+  bool record(const ros::Time& time, const Observation& observation);
 };
 
 }  // namespace hairl

@@ -16,15 +16,26 @@ using ModelPtr = std::shared_ptr<const mjModel>;
 // error text when it does not load.
 ModelPtr load_model(const std::string& path);
 
-// A joint with one degree of freedom (hinge or slide): what
-// sensor_msgs/JointState can carry. qpos and dof addresses differ as soon as
-// a model has a free or ball joint, so both are kept.
-struct ScalarJoint {
+// One position of sensor_msgs/JointState. A hinge or slide joint is one,
+// under its own name; a free joint is seven and a ball joint four, named as
+// MoveIt names a floating joint's variables (JOINT/trans_x, trans_y,
+// trans_z, rot_x, rot_y, rot_z, rot_w), so joint states carry the whole
+// qpos. qpos and dof addresses differ as soon as a model has a free or ball
+// joint, so both are kept; dof_address is -1 for rot_w, which has no
+// velocity of its own (rot_x..z carry the angular velocity's components).
+struct JointVariable {
   std::string name;
   int qpos_address;
   int dof_address;
 };
-std::vector<ScalarJoint> scalar_joints(const mjModel& model);
+std::vector<JointVariable> joint_variables(const mjModel& model);
+
+// Writes joint-state positions into qpos (model.nq values) by name; names
+// the model lacks are ignored. Returns the model's variables the message
+// did not carry (their qpos is left as it was).
+std::vector<std::string> set_joint_positions(
+    const mjModel& model, const std::vector<std::string>& names,
+    const std::vector<double>& positions, double* qpos);
 
 // Name of body `id`; unnamed bodies are called "body<id>".
 std::string body_name(const mjModel& model, int id);

@@ -18,6 +18,9 @@ class EpisodeFilm {
   // After a reset (option -1, reward 0) or a step of `episode`.
   void add(int episode, const mjModel& model, const mjData& data, int option,
            double reward);
+  // A recorded pose: model.nq positions and the return up to it.
+  void add(int episode, std::vector<double> qpos, int option,
+           double episode_return);
 
   // Renders every episode into `mp4` (and frames_dir/frame_NNNNN.png when
   // given) at most kMaxFps frames a second, skipping steps of faster tasks;

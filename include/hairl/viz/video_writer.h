@@ -12,10 +12,12 @@ namespace hairl {
 class VideoWriter {
  public:
   // Starts ffmpeg writing `mp4` (and frames_dir/frame_00001.png, ... when
-  // frames_dir is not empty); throws std::runtime_error when it cannot.
+  // frames_dir is not empty); throws std::runtime_error when it cannot. The
+  // video goes to MP4.partial, renamed to `mp4` by a successful close():
+  // a file at `mp4` is always whole.
   VideoWriter(const std::string& mp4, int width, int height, double fps,
               const std::string& frames_dir = "");
-  ~VideoWriter();  // closes (an unfinished video is still readable)
+  ~VideoWriter();  // without close(): stops ffmpeg, removes MP4.partial
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
@@ -26,7 +28,7 @@ class VideoWriter {
   int frames() const { return frames_; }
 
  private:
-  std::string mp4_, log_;
+  std::string mp4_, partial_, log_;
   size_t frame_bytes_;
   FILE* pipe_ = nullptr;
   int frames_ = 0;
