@@ -49,6 +49,7 @@ add_library(hairl_core
   src/sim/env.cpp
   src/sim/env_batch.cpp
   src/sim/model.cpp
+  src/sim/pacer.cpp
   src/sim/scene.cpp
   src/sim/tasks/ant.cpp
   src/sim/tasks/antgoal.cpp
@@ -71,6 +72,7 @@ add_library(hairl_learning
   src/io/metrics.cpp
   src/il/estep.cpp
   src/il/label_agreement.cpp
+  src/il/progress.cpp
   src/il/run_summary.cpp
   src/il/trainer.cpp
   src/nn/antpush_expert.cpp
@@ -137,9 +139,16 @@ target_include_directories(demo_recorder PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(demo_recorder hairl_ros ${catkin_LIBRARIES})
 add_dependencies(demo_recorder ${PROJECT_NAME}_generate_messages_cpp)
 
+# A training run started from a config, requested settings and demo bags:
+# hairl_train and trainer_node start theirs through it.
+add_library(hairl_runs src/il/run_start.cpp)
+target_include_directories(hairl_runs PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(hairl_runs PUBLIC hairl_ros hairl_learning)
+add_dependencies(hairl_runs ${PROJECT_NAME}_generate_messages_cpp)
+
 add_executable(trainer_node src/nodes/trainer_node.cpp)
 target_include_directories(trainer_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(trainer_node hairl_ros hairl_learning hairl_viz
+target_link_libraries(trainer_node hairl_runs hairl_viz
   ${catkin_LIBRARIES})
 add_dependencies(trainer_node ${PROJECT_NAME}_generate_messages_cpp)
 
@@ -175,7 +184,7 @@ target_link_libraries(compose_antpush_expert hairl_learning)
 # Learning from demonstrations without ROS running.
 add_executable(hairl_train src/tools/hairl_train.cpp)
 target_include_directories(hairl_train PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(hairl_train hairl_ros hairl_learning)
+target_link_libraries(hairl_train hairl_runs)
 target_compile_definitions(hairl_train PRIVATE
   HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
@@ -217,7 +226,7 @@ add_custom_command(TARGET train_expert POST_BUILD
 install(CODE "execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink
   \${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/train_expert
   \${CMAKE_INSTALL_PREFIX}/${CATKIN_GLOBAL_BIN_DESTINATION}/train_expert)")
-install(TARGETS hairl_core hairl_learning hairl_ros hairl_viz hairl_bench_demos demo_recorder trainer_node
+install(TARGETS hairl_core hairl_learning hairl_ros hairl_runs hairl_viz hairl_bench_demos demo_recorder trainer_node
   sim_node policy_node hairl_bench
   hairl_bench_options hairl_bench_policy hairl_bench_ros sim_demo
   train_expert watch_episodes
@@ -251,6 +260,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_env.cpp
     test/unit/test_scene.cpp
     test/unit/test_thread_pool.cpp
+    test/unit/test_pacer.cpp
     test/unit/test_tools.cpp
     test/unit/main.cpp)
   target_link_libraries(test_sim hairl_core hairl_ros)

@@ -59,17 +59,6 @@ double since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-const std::vector<std::string> kColumns = {
-    "iteration",          "env_steps",         "seconds",
-    "steps_per_second",   "train_return",      "eval_return",
-    "eval_std",           "demo_return",       "expert_accuracy",
-    "policy_accuracy",    "f_accuracy",        "discriminator_loss",
-    "posterior_loss",     "bc_loss",           "imitation_reward",
-    "absorbing_reward",   "loss_high",         "loss_low",
-    "loss_value",         "entropy_high",      "entropy_low",
-    "approx_kl",          "time_rollout",      "time_e_step",
-    "time_discriminator", "time_posterior",    "time_ppo",
-    "time_evaluation",    "eval_success_rate", "option_agreement"};
 }  // namespace
 
 Algorithm algorithm(const std::string& name) {
@@ -463,7 +452,7 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
 
   std::filesystem::create_directories(output_dir);
   std::filesystem::remove(s.files.metrics);  // a fresh run's own log
-  s.log = std::make_unique<CsvLog>(s.files.metrics, kColumns);
+  s.log = std::make_unique<CsvLog>(s.files.metrics, progress_columns());
   write_file_atomically(s.files.config, trainer_config_to_yaml(s.config));
 }
 
@@ -500,7 +489,8 @@ std::unique_ptr<Trainer> Trainer::resume(const std::string& output_dir,
         "trainer state '" + s->files.state +
         "' cannot be resumed: " + what.substr(0, what.find('\n')));
   }
-  s->log = std::make_unique<CsvLog>(s->files.metrics, kColumns, s->iteration);
+  s->log = std::make_unique<CsvLog>(s->files.metrics, progress_columns(),
+                                    s->iteration);
   return std::unique_ptr<Trainer>(new Trainer(std::move(s)));
 }
 
@@ -971,16 +961,7 @@ TrainerProgress Trainer::iterate() {
   s.seconds += since(start);
   p.seconds = s.seconds;
   p.steps_per_second = s.env_steps / std::max(1e-9, s.seconds);
-  s.log->row({double(p.iteration),  double(p.env_steps), p.seconds,
-              p.steps_per_second,   p.train_return,      p.eval_return,
-              p.eval_std,           p.demo_return,       p.expert_accuracy,
-              p.policy_accuracy,    p.f_accuracy,        p.discriminator_loss,
-              p.posterior_loss,     p.bc_loss,           p.imitation_reward,
-              p.absorbing_reward,   p.ppo.loss_high,     p.ppo.loss_low,
-              p.ppo.loss_value,     p.ppo.entropy_high,  p.ppo.entropy_low,
-              p.ppo.approx_kl,      p.time_rollout,      p.time_e_step,
-              p.time_discriminator, p.time_posterior,    p.time_ppo,
-              p.time_evaluation,    p.eval_success_rate, p.option_agreement});
+  s.log->row(progress_row(p));
   if (s.iteration % s.config.checkpoint_every == 0 || done()) checkpoint();
   return p;
 }

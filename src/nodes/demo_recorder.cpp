@@ -54,33 +54,13 @@ int main(int argc, char** argv) {
         sim_info(hairl::param<std::string>(pnh, "sim", "/sim_node"),
                  hairl::param<std::string>(pnh, "source", ""));
     recording = std::make_unique<hairl::DemoRecording>(path, info, episodes);
-    const auto hints = ros::TransportHints().tcpNoDelay();
     auto& r = *recording;
-    const auto report = [&r](bool finished_episode) {
-      if (!finished_episode) return;
+    subs = hairl::subscribe_recording(nh, r, [&r] {
       ROS_INFO("demo_recorder: episode %llu recorded (%llu steps), %d so far",
                static_cast<unsigned long long>(r.last_episode().id),
                static_cast<unsigned long long>(r.last_episode().steps),
                r.episodes());
-    };
-    subs.push_back(nh.subscribe<hairl::Observation>(
-        "observation", 1000,
-        [&r, report](const hairl::Observation::ConstPtr& m) {
-          report(r.add(*m));
-        },
-        ros::VoidConstPtr(), hints));
-    subs.push_back(nh.subscribe<hairl::Action>(
-        "action", 1000,
-        [&r, report](const hairl::Action::ConstPtr& m) { report(r.add(*m)); },
-        ros::VoidConstPtr(), hints));
-    subs.push_back(nh.subscribe<sensor_msgs::JointState>(
-        "joint_states", 1000,
-        [&r](const sensor_msgs::JointState::ConstPtr& m) { r.add(*m); },
-        ros::VoidConstPtr(), hints));
-    subs.push_back(nh.subscribe<rosgraph_msgs::Clock>(
-        "/clock", 1000,
-        [&r](const rosgraph_msgs::Clock::ConstPtr& m) { r.add(*m); },
-        ros::VoidConstPtr(), hints));
+    });
     ROS_INFO("demo_recorder: recording %s demonstrations to %s (%s)",
              info.task.c_str(), path.c_str(),
              episodes ? (std::to_string(episodes) + " episodes").c_str()

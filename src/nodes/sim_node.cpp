@@ -30,7 +30,9 @@
 #include "hairl/ros/scene_markers.h"
 #include "hairl/sim/env.h"
 #include "hairl/sim/model.h"
+#include "hairl/sim/pacer.h"
 #include "hairl/sim/scene.h"
+#include "hairl/sim/stale_actions.h"
 #include "hairl/sim/task.h"
 
 namespace {
@@ -237,7 +239,7 @@ class SimNode {
     }
     hairl::Observation msg = observation_message(stamp);
     observation_pub_.publish(msg);
-    current_stamp_ = stamp;
+    stale_actions_.observed(stamp.toNSec());
     last_observation_ = msg;
     last_publish_ = ros::WallTime::now();
 
@@ -340,14 +342,11 @@ class SimNode {
       } catch (const std::exception& e) {
         error = e.what();
       }
-    } else if (!msg->header.stamp.isZero() &&
-               msg->header.stamp != current_stamp_) {
-      // An answer to an observation that is no longer current (a ~reset came
-      // in between): applying it would run two control loops at once.
+    } else if (!stale_actions_.accepts(msg->header.stamp.toNSec())) {
       ROS_DEBUG(
-          "sim_node: dropped an action stamped %.3f; current "
+          "sim_node: dropped a stale action stamped %.3f; current "
           "observation is stamped %.3f",
-          msg->header.stamp.toSec(), current_stamp_.toSec());
+          msg->header.stamp.toSec(), stale_actions_.current() * 1e-9);
       return;
     } else {
       hairl::Observation ignored;
@@ -425,16 +424,12 @@ class SimNode {
 
   // Realtime mode: one env step per dt / real_time_factor of wall time.
   void run_realtime() {
-    using Clock = std::chrono::steady_clock;
-    const bool unbounded = settings_.real_time_factor == 0.0;
-    const auto period = std::chrono::duration_cast<Clock::duration>(
-        std::chrono::duration<double>(
-            unbounded ? 0.0 : env_->dt() / settings_.real_time_factor));
-    auto next = Clock::now();
+    using Clock = hairl::Pacer::Clock;
+    hairl::Pacer pacer(env_->dt(), settings_.real_time_factor, Clock::now());
     while (running_ && ros::ok()) {
       if (paused_) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        next = Clock::now();
+        pacer.restart(Clock::now());
         continue;
       }
       {
@@ -446,12 +441,8 @@ class SimNode {
           ROS_WARN("sim_node: %s", error.c_str());
         }
       }
-      if (unbounded) continue;
-      next += period;
-      const auto now = Clock::now();
-      // After a stall, keep the pace from now rather than catch up in a burst.
-      if (now - next > std::chrono::milliseconds(250)) next = now;
-      std::this_thread::sleep_until(next);
+      if (!pacer.unpaced())
+        std::this_thread::sleep_until(pacer.next(Clock::now()));
     }
   }
 
@@ -469,7 +460,7 @@ class SimNode {
   // loader.
   uint64_t ticks_ = 1;
   ros::Time last_pose_stamp_;
-  ros::Time current_stamp_;  // of the last observation published
+  hairl::StaleActionGuard stale_actions_;  // lockstep: one step per observation
   hairl::Observation last_observation_;
   ros::WallTime last_publish_;
   WallThrottle action_warning_, step_warning_, realtime_warning_;

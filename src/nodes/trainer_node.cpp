@@ -20,6 +20,7 @@
 #include <mutex>
 #include <thread>
 
+#include "hairl/il/run_start.h"
 #include "hairl/il/run_summary.h"
 #include "hairl/il/trainer.h"
 #include "hairl/ros/demo_bag.h"
@@ -35,12 +36,12 @@ namespace {
 std::string models_dir() { return ros::package::getPath("hairl") + "/models"; }
 
 // The settings a run starts from: the node's parameters, then the request.
-struct RunRequest {
-  std::string task, algo, output;
+// The node's parameters: what a ~train request leaves empty.
+struct RunDefaults {
+  std::string task, algo;
   std::vector<std::string> demos;
   int64_t seed = 0;
   int iterations = 0;
-  bool resume = false;
 };
 
 class Training {
@@ -141,61 +142,37 @@ class Training {
       return true;
     }
     if (worker_.joinable()) worker_.join();
-    RunRequest run = defaults_;
-    if (!req.task.empty()) run.task = req.task;
-    if (!req.algo.empty()) run.algo = req.algo;
-    if (!req.demos.empty()) run.demos = req.demos;
-    if (req.seed >= 0) run.seed = req.seed;
-    if (req.iterations > 0) run.iterations = req.iterations;
+    hairl::RunRequest run;
+    run.config_file = config_path_;
+    run.task = req.task.empty() ? defaults_.task : req.task;
+    run.algo = req.algo.empty() ? defaults_.algo : req.algo;
+    run.demos = req.demos.empty() ? defaults_.demos : req.demos;
+    run.seed = static_cast<uint64_t>(req.seed >= 0 ? req.seed : defaults_.seed);
+    const int iterations =
+        req.iterations > 0 ? req.iterations : defaults_.iterations;
+    if (iterations > 0) run.iterations = iterations;
     run.output = req.output;
+    run.output_root = output_root_;
     run.resume = req.resume;
+    run.models = models_dir();
     std::unique_ptr<hairl::Trainer> trainer;
+    std::string description;
     try {
-      if (run.resume) {
-        if (run.output.empty()) {
-          throw std::invalid_argument("resume needs the run folder in output");
-        }
-        trainer = hairl::Trainer::resume(run.output, models_dir());
-      } else {
-        hairl::TrainerConfig config = hairl::read_trainer_config(
-            hairl::Config::from_file(config_path_), run.task);
-        if (!run.algo.empty()) config.algo = run.algo;
-        config.seed = static_cast<uint64_t>(run.seed);
-        if (run.iterations > 0) config.iterations = run.iterations;
-        config.validate();
-        if (run.demos.empty()) {
-          throw std::invalid_argument(
-              "no demonstration bags: give demos in the request or ~demos");
-        }
-        if (run.output.empty()) {
-          run.output = output_root_ + "/" + config.task + "_" + config.algo +
-                       "_s" + std::to_string(config.seed);
-        }
-        hairl::DemoLoadReport report;
-        const hairl::Demonstrations demos =
-            hairl::load_demo_bags(run.demos, config.task, &report);
-        for (const auto& w : report.warnings) {
-          ROS_WARN("trainer_node: %s", w.c_str());
-        }
-        trainer = std::make_unique<hairl::Trainer>(config, demos, models_dir(),
-                                                   run.output);
+      hairl::StartedRun started = hairl::start_run(run);
+      for (const auto& w : started.warnings) {
+        ROS_WARN("trainer_node: %s", w.c_str());
       }
+      trainer = std::move(started.trainer);
+      description = std::move(started.description);
     } catch (const std::exception& e) {
       res.message = e.what();
       return true;
     }
-    const hairl::TrainerConfig& c = trainer->config();
     run_id_ = trainer->files().folder;
     last_policy_ = trainer->files().policy;
     res.success = true;
     res.run_id = run_id_;
-    res.message =
-        (run.resume ? "resuming " : "training ") + c.algo + " on " + c.task +
-        " (seed " + std::to_string(c.seed) + ") from " +
-        (run.resume ? "iteration " + std::to_string(trainer->iteration())
-                    : "scratch") +
-        " to " + std::to_string(c.iterations) + " iterations in " + run_id_ +
-        "; progress on ~progress";
+    res.message = description + "; progress on ~progress";
     ROS_INFO("trainer_node: %s", res.message.c_str());
     stop_ = false;
     running_ = true;
@@ -208,11 +185,15 @@ class Training {
     bool success = false;
     std::string message;
     try {
-      hairl::run_training(*trainer, stop_,
-                          [this, &last](const hairl::TrainerProgress& p) {
-                            last = p;
-                            publish(p, false, true, "");
-                          });
+      hairl::run_training(
+          *trainer, stop_, [this, &last](const hairl::TrainerProgress& p) {
+            last = p;
+            publish(p, false, true, "");
+            // The console follows the evaluations.
+            if (p.evaluated) {
+              ROS_INFO("trainer_node: %s", hairl::progress_line(p).c_str());
+            }
+          });
       if (trainer->done()) {
         message = hairl::run_summary(
             *trainer, trainer->report(eval_episodes_ > 0
@@ -253,34 +234,9 @@ class Training {
     hairl::TrainProgress m;
     m.header.stamp = ros::Time::now();
     m.run_id = run_id_;
-    m.iteration = p.iteration;
-    m.iterations = p.iterations;
-    m.env_steps = p.env_steps;
-    m.seconds = p.seconds;
-    m.steps_per_second = p.steps_per_second;
-    m.train_return = p.train_return;
-    m.evaluated = p.evaluated;
-    m.eval_return = p.eval_return;
-    m.eval_std = p.eval_std;
-    m.best_return = p.best_return;
-    m.demo_return = p.demo_return;
-    m.expert_accuracy = p.expert_accuracy;
-    m.policy_accuracy = p.policy_accuracy;
-    m.discriminator_loss = p.discriminator_loss;
-    m.posterior_loss = p.posterior_loss;
-    m.bc_loss = p.bc_loss;
-    m.imitation_reward = p.imitation_reward;
-    m.absorbing_reward = p.absorbing_reward;
-    m.loss_high = p.ppo.loss_high;
-    m.loss_low = p.ppo.loss_low;
-    m.loss_value = p.ppo.loss_value;
-    m.approx_kl = p.ppo.approx_kl;
-    m.time_rollout = p.time_rollout;
-    m.time_e_step = p.time_e_step;
-    m.time_discriminator = p.time_discriminator;
-    m.time_posterior = p.time_posterior;
-    m.time_ppo = p.time_ppo;
-    m.time_evaluation = p.time_evaluation;
+#define HAIRL_SET_FIELD(name, type, member, csv, doc) m.name = p.member;
+    HAIRL_PROGRESS_RECORD(HAIRL_SET_FIELD)
+#undef HAIRL_SET_FIELD
     m.done = done;
     m.success = success;
     m.message = message;
@@ -371,7 +327,7 @@ class Training {
 
   ros::NodeHandle pnh_;
   std::string config_path_, output_root_;
-  RunRequest defaults_;
+  RunDefaults defaults_;
   int eval_episodes_ = 0;  // 0: the config's final_episodes
   bool exit_when_done_ = false;
   std::atomic<bool> running_{false}, stop_{false}, failed_{false};
@@ -423,25 +379,14 @@ class TrainerNode {
       res.message = e.what();
       return true;
     }
-    const auto hints = ros::TransportHints().tcpNoDelay();
-    subs_.push_back(nh_.subscribe("observation", 1000,
-                                  &TrainerNode::on_observation, this, hints));
-    subs_.push_back(nh_.subscribe<hairl::Action>(
-        "action", 1000,
-        [this](const hairl::Action::ConstPtr& m) {
-          if (recording_ && recording_->add(*m)) publish_progress(false, "");
-        },
-        ros::VoidConstPtr(), hints));
+    subs_ = hairl::subscribe_recording(nh_, *recording_,
+                                       [this] { publish_progress(false, ""); });
     res.success = true;
     res.message = "recording " + std::to_string(req.episodes) + " " +
                   demo.task + " episodes to " + req.bag +
                   "; progress on ~record_progress";
     ROS_INFO("trainer_node: %s", res.message.c_str());
     return true;
-  }
-
-  void on_observation(const hairl::Observation::ConstPtr& msg) {
-    if (recording_ && recording_->add(*msg)) publish_progress(false, "");
   }
 
   void check(const ros::WallTimerEvent&) {

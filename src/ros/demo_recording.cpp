@@ -147,4 +147,33 @@ void DemoRecording::add(const rosgraph_msgs::Clock& clock) {
   }
 }
 
+std::vector<ros::Subscriber> subscribe_recording(
+    ros::NodeHandle& nh, DemoRecording& recording,
+    const std::function<void()>& on_episode) {
+  const auto hints = ros::TransportHints().tcpNoDelay();
+  DemoRecording* r = &recording;
+  std::vector<ros::Subscriber> subs;
+  subs.push_back(nh.subscribe<Observation>(
+      DemoTopics::kObservation, 1000,
+      [r, on_episode](const Observation::ConstPtr& m) {
+        if (r->add(*m)) on_episode();
+      },
+      ros::VoidConstPtr(), hints));
+  subs.push_back(nh.subscribe<Action>(
+      DemoTopics::kAction, 1000,
+      [r, on_episode](const Action::ConstPtr& m) {
+        if (r->add(*m)) on_episode();
+      },
+      ros::VoidConstPtr(), hints));
+  subs.push_back(nh.subscribe<sensor_msgs::JointState>(
+      DemoTopics::kJointStates, 1000,
+      [r](const sensor_msgs::JointState::ConstPtr& m) { r->add(*m); },
+      ros::VoidConstPtr(), hints));
+  subs.push_back(nh.subscribe<rosgraph_msgs::Clock>(
+      DemoTopics::kClock, 1000,
+      [r](const rosgraph_msgs::Clock::ConstPtr& m) { r->add(*m); },
+      ros::VoidConstPtr(), hints));
+  return subs;
+}
+
 }  // namespace hairl

@@ -240,9 +240,9 @@ TEST(TrainerNode, ResumesARunWhoseProcessWasKilled) {
   ASSERT_NE(killed.output.find("killed"), std::string::npos) << killed.output;
   const hairl::Train::Response resumed = train(run, true);
   ASSERT_TRUE(resumed.success) << resumed.message;
-  const size_t from = resumed.message.find("from iteration ");
+  const size_t from = resumed.message.find(" at iteration ");
   ASSERT_NE(from, std::string::npos) << resumed.message;
-  const int saved = std::stoi(resumed.message.substr(from + 15));
+  const int saved = std::stoi(resumed.message.substr(from + 14));
   EXPECT_GE(saved, 2);
   EXPECT_EQ(saved % 2, 0);  // checkpoints every 2 iterations
   ASSERT_TRUE(wait_for([&] { return !progress->of(run).empty(); }, 60.0));

@@ -27,6 +27,15 @@ TEST(Tools, EveryCommandTheReadmeNamesIsOnPath) {
   }
 }
 
+// TrainProgress.msg is generated from the record's one definition
+// (il/progress.h); an edit of either alone fails here.
+TEST(Tools, TrainProgressMsgIsTheRecordsDefinition) {
+  const test::CommandResult check =
+      test::run_command("python3 " HAIRL_MODEL_DIR
+                        "/../scripts/train_progress_msg.py --check 2>&1");
+  EXPECT_EQ(check.status, 0) << check.output;
+}
+
 // A recorded bag films from its joint_states; one without the robot's free
 // joint, or a setting that cannot render, is refused by name, leaving no
 // video behind.

@@ -19,6 +19,7 @@
 
 #include "hairl/core/config.h"
 #include "hairl/il/demonstrations.h"
+#include "hairl/il/progress.h"
 #include "hairl/nn/discriminator.h"
 #include "hairl/nn/policy.h"
 #include "hairl/nn/posterior.h"
@@ -183,34 +184,6 @@ struct TrainerConfig {
 TrainerConfig read_trainer_config(const Config& config,
                                   const std::string& task = "");
 std::string trainer_config_to_yaml(const TrainerConfig& config);
-
-struct TrainerProgress {
-  int iteration = 0, iterations = 0;
-  uint64_t env_steps = 0;
-  double seconds = 0, steps_per_second = 0;
-  double train_return = NAN;  // episodes finished in this iteration's rollout
-  bool evaluated = false;
-  double eval_return = NAN, eval_std = NAN, best_return = NAN;
-  // Evaluated episodes that reached the goal (tasks with one: AntPush).
-  double eval_success_rate = NAN;
-  // The E-step's demo labels against the demos' own (demo_labels "check"),
-  // under the best many-to-one mapping of options to true labels.
-  double option_agreement = NAN;
-  double demo_return = NAN;  // the training demos' mean episode return
-  // The discriminator's accuracy on the update's samples after it, and its
-  // last epoch's loss (NaN in iterations it did not train, and the loss when
-  // discriminator_max_accuracy stopped it before its first epoch).
-  double expert_accuracy = NAN, policy_accuracy = NAN;
-  // f alone at its best threshold (see best_threshold_accuracy).
-  double f_accuracy = NAN;
-  double discriminator_loss = NAN, posterior_loss = NAN, bc_loss = NAN;
-  double imitation_reward = NAN;  // mean learned reward of the rollout
-  double absorbing_reward = NAN;  // per step after a termination (absorbing)
-  PpoStats ppo;
-  // Where the iteration's time went, seconds.
-  double time_rollout = 0, time_e_step = 0, time_discriminator = 0,
-         time_posterior = 0, time_ppo = 0, time_evaluation = 0;
-};
 
 // The files of a run folder.
 struct RunFiles {

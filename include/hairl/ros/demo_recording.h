@@ -4,8 +4,11 @@
 #pragma once
 
 #include <hairl/GetInfo.h>
+#include <ros/node_handle.h>
+#include <ros/subscriber.h>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -99,5 +102,13 @@ class DemoRecording {
   void release_held();
   bool record(const ros::Time& time, const Observation& observation);
 };
+
+// Feeds `recording` from the demo topics under `nh` (observation, action,
+// joint_states, /clock; TCP_NODELAY), calling `on_episode` after each
+// message that completed an episode. demo_recorder and trainer_node's
+// ~record_demos record through it; the feed stops when the subscribers go.
+std::vector<ros::Subscriber> subscribe_recording(
+    ros::NodeHandle& nh, DemoRecording& recording,
+    const std::function<void()>& on_episode);
 
 }  // namespace hairl
