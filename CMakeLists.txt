@@ -252,28 +252,38 @@ if(CATKIN_ENABLE_TESTING)
     HAIRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     HAIRL_REFERENCE_DIR="${HAIRL_REFERENCE_DIR}")
 
+  # Unit tests mirror the library's folders (test/unit/core, sim, nn, rl,
+  # il, io, ros, viz; tools for the command lines).
   catkin_add_gtest(test_sim
-    test/unit/test_random.cpp
-    test/unit/test_models.cpp
-    test/unit/test_tasks.cpp
-    test/unit/test_antpush.cpp
-    test/unit/test_env.cpp
-    test/unit/test_scene.cpp
-    test/unit/test_thread_pool.cpp
-    test/unit/test_pacer.cpp
-    test/unit/test_tools.cpp
+    test/unit/core/test_random.cpp
+    test/unit/core/test_thread_pool.cpp
+    test/unit/sim/test_models.cpp
+    test/unit/sim/test_tasks.cpp
+    test/unit/sim/test_antpush.cpp
+    test/unit/sim/test_env.cpp
+    test/unit/sim/test_scene.cpp
+    test/unit/sim/test_pacer.cpp
+    test/unit/tools/test_tools.cpp
     test/unit/main.cpp)
   target_link_libraries(test_sim hairl_core hairl_ros)
   target_compile_definitions(test_sim PRIVATE ${test_definitions})
 
   catkin_add_gtest(test_learning
-    test/unit/test_config.cpp
-    test/unit/test_policy.cpp
-    test/unit/test_ppo.cpp
-    test/unit/test_optimizer_state.cpp
-    test/unit/test_checkpoint.cpp
-    test/unit/test_imitation.cpp
-    test/unit/test_antpush_expert.cpp
+    test/unit/core/test_config.cpp
+    test/unit/nn/test_policy.cpp
+    test/unit/nn/test_optimizer_state.cpp
+    test/unit/nn/test_discriminator.cpp
+    test/unit/nn/test_posterior.cpp
+    test/unit/nn/test_antpush_expert.cpp
+    test/unit/rl/test_ppo.cpp
+    test/unit/rl/test_segments.cpp
+    test/unit/rl/test_expert_training.cpp
+    test/unit/io/test_checkpoint.cpp
+    test/unit/il/test_progress.cpp
+    test/unit/il/test_estep.cpp
+    test/unit/il/test_trainer_config.cpp
+    test/unit/il/test_trainer.cpp
+    test/unit/il/test_trainer_runs.cpp
     test/unit/main.cpp)
   target_link_libraries(test_learning hairl_learning)
   target_compile_definitions(test_learning PRIVATE ${test_definitions})
@@ -281,11 +291,11 @@ if(CATKIN_ENABLE_TESTING)
   # definitions (-fPIC vs -fPIE, the test paths): each target has its own.
   target_precompile_headers(test_learning PRIVATE <torch/torch.h>)
 
-  catkin_add_gtest(test_viz test/unit/test_render.cpp test/unit/main.cpp)
+  catkin_add_gtest(test_viz test/unit/viz/test_render.cpp test/unit/main.cpp)
   target_link_libraries(test_viz hairl_viz)
   target_compile_definitions(test_viz PRIVATE ${test_definitions})
 
-  catkin_add_gtest(test_demos test/unit/test_demo_bag.cpp test/unit/main.cpp)
+  catkin_add_gtest(test_demos test/unit/ros/test_demo_bag.cpp test/unit/main.cpp)
   target_include_directories(test_demos PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_demos hairl_ros)
   target_compile_definitions(test_demos PRIVATE ${test_definitions}

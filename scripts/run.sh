@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# make run: H-AIRL on Hopper from the shipped demos through train.launch, at a
-# short budget (ITERATIONS, default 40: about a minute), ending in the
-# evaluation table and the paths of the checkpoint, metrics and curve.
-# The full protocol is train.launch's default 2000 iterations.
+# make run: H-AIRL on Hopper from the shipped demos through train.launch, at
+# a smoke budget (ITERATIONS, default 250: about 5 minutes on 2 cores, where
+# the policy measured above half the demos' return on seeds 0, 1 and 2; the
+# paper's protocol is train.launch's default 2,000), ending in the
+# evaluation table, a video and a still of the learned policy in its
+# options' colours, and the paths of the checkpoint, metrics and curve.
 set -euo pipefail
 source "$(dirname "$0")/env.sh"
 # A master of our own on a free port, so that a running roscore is left alone.
@@ -10,7 +12,15 @@ port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1
 mkdir -p "$ROS_HOME"
 output="$(realpath -m "$ROS_HOME/../runs")/make_run"
 rm -rf "$output"  # this script's own scratch run
-roslaunch -p "$port" hairl train.launch iterations:="${ITERATIONS:-40}" \
+roslaunch -p "$port" hairl train.launch iterations:="${ITERATIONS:-250}" \
   output:="$output" ${RUN_ARGS:-}
 test -f "$output/result.yaml" || { echo "make run: the run did not finish" >&2; exit 1; }
-echo "make run: done (full protocol: roslaunch hairl train.launch)"
+video="$output/final.mp4"
+if [ -f "$video" ]; then
+  # The still: the video's middle frame.
+  half=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$video" |
+    awk '{print $1 / 2}')
+  ffmpeg -loglevel error -y -ss "$half" -i "$video" -frames:v 1 "$output/final.png"
+  echo "make run: video $video, still $output/final.png"
+fi
+echo "make run: done (the paper's protocol: roslaunch hairl train.launch)"

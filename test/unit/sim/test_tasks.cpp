@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "test_helpers.h"
+#include "../test_helpers.h"
 
 namespace hairl {
 namespace {

@@ -3,10 +3,10 @@
 
 #include <cmath>
 
+#include "../test_helpers.h"
 #include "hairl/sim/env.h"
 #include "hairl/sim/model.h"
 #include "hairl/sim/scene.h"
-#include "test_helpers.h"
 
 namespace hairl {
 namespace {

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "../test_helpers.h"
 #include "hairl/core/random.h"
 #include "hairl/sim/model.h"
-#include "test_helpers.h"
 
 namespace hairl {
 namespace {

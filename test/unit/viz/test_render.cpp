@@ -6,12 +6,12 @@
 #include <cstdlib>
 #include <string>
 
-#include "../command.h"
+#include "../../command.h"
+#include "../test_helpers.h"
 #include "hairl/core/option_colours.h"
 #include "hairl/sim/env.h"
 #include "hairl/viz/offscreen_renderer.h"
 #include "hairl/viz/video_writer.h"
-#include "test_helpers.h"
 
 namespace hairl {
 namespace {

@@ -10,11 +10,11 @@
 #include <iterator>
 #include <set>
 
-#include "../command.h"
+#include "../../command.h"
+#include "../test_helpers.h"
 #include "hairl/ros/bag_poses.h"
 #include "hairl/ros/demo_bag.h"
 #include "hairl/ros/demo_recording.h"
-#include "test_helpers.h"
 
 namespace hairl {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <cstring>
 
+#include "../test_helpers.h"
 #include "hairl/sim/env_batch.h"
-#include "test_helpers.h"
 
 namespace hairl {
 namespace {

@@ -2,12 +2,12 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include "../point_task.h"
 #include "hairl/rl/collector.h"
 #include "hairl/rl/evaluation.h"
 #include "hairl/rl/gae.h"
 #include "hairl/rl/ppo.h"
 #include "hairl/rl/reward_scaler.h"
-#include "point_task.h"
 
 namespace hairl {
 namespace {

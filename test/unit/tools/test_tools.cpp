@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "../command.h"
+#include "../../command.h"
 #include "hairl/ros/launch_end.h"
 
 namespace hairl {

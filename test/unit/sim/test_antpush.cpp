@@ -8,8 +8,8 @@
 #include <limits>
 #include <vector>
 
-#include "../command.h"
-#include "test_helpers.h"
+#include "../../command.h"
+#include "../test_helpers.h"
 
 namespace hairl {
 namespace {

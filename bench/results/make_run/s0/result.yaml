@@ -1,0 +1,19 @@
+task: hopper
+algo: hairl
+seed: 0
+iterations: 250
+env_steps: 1024000
+seconds: 1233.240106
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3049.165442
+final_episodes: 20
+final_mean: 2197.226852
+final_std: 2.802070364
+final_min: 2191.989881
+final_max: 2201.248985
+sampled_options_mean: 2865.346752
+sampled_options_std: 122.3625387
+sampled_options_min: 2552.825085
+sampled_options_max: 3064.901063
+policy: (not kept)

@@ -1,0 +1,19 @@
+task: hopper
+algo: hairl
+seed: 1
+iterations: 250
+env_steps: 1024000
+seconds: 910.5060779
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3381.400519
+final_episodes: 20
+final_mean: 3034.827596
+final_std: 44.62605381
+final_min: 2840.96211
+final_max: 3052.382162
+sampled_options_mean: 3043.849113
+sampled_options_std: 52.95292522
+sampled_options_min: 2937.006024
+sampled_options_max: 3133.991658
+policy: (not kept)

@@ -1,0 +1,19 @@
+task: hopper
+algo: hairl
+seed: 2
+iterations: 250
+env_steps: 1024000
+seconds: 809.3288776
+demo_steps: 1000
+demo_return: 3591.253876
+best_eval_return: 3336.810956
+final_episodes: 20
+final_mean: 2620.544727
+final_std: 167.934494
+final_min: 2382.5822
+final_max: 2866.614685
+sampled_options_mean: 2913.610839
+sampled_options_std: 302.4364741
+sampled_options_min: 2228.96196
+sampled_options_max: 3219.339892
+policy: (not kept)

@@ -1,0 +1,140 @@
+// The trainer's configuration: defaults, refusals, task sections.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hairl/il/trainer.h"
+#include "trainer_fixtures.h"
+
+namespace hairl {
+namespace {
+
+using test::demo_tensor;
+using test::fresh_dir;
+using test::read_all;
+using test::refusal;
+using test::scripted_demos;
+using test::tiny_config;
+
+TEST(TrainerConfig, RefusesBadValuesNamingThem) {
+  TrainerConfig c;
+  c.algo = "hairll";
+  EXPECT_NE(refusal(c).find("hairll"), std::string::npos);
+  EXPECT_NE(refusal(c).find("option_gail"), std::string::npos);
+  c = TrainerConfig();
+  c.e_step = "guess";
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = TrainerConfig();
+  c.demo_labels = "ignore";
+  EXPECT_NE(refusal(c).find("demo_labels is 'ignore'"), std::string::npos);
+  c = TrainerConfig();
+  for (const char* form : {"d", "logit", "softplus"}) {
+    c.airl_reward = form;
+    EXPECT_NO_THROW(c.validate()) << form;
+  }
+  c.airl_reward = "exp";
+  EXPECT_NE(refusal(c).find("softplus"), std::string::npos);
+  c = TrainerConfig();
+  c.airl_option_temperature = -1;
+  EXPECT_NE(refusal(c).find("airl_option_temperature"), std::string::npos);
+  c = TrainerConfig();
+  c.airl_log_pi = "clipped";
+  EXPECT_NE(refusal(c).find("airl_log_pi is 'clipped'"), std::string::npos);
+  c = TrainerConfig();
+  c.argmax_option_envs = c.ppo.envs;  // the high level would learn nothing
+  EXPECT_NE(refusal(c).find("argmax_option_envs is 8"), std::string::npos);
+  c = TrainerConfig();
+  c.discriminator_gate = "g";
+  EXPECT_NE(refusal(c).find("discriminator_gate is 'g'"), std::string::npos);
+  c = TrainerConfig();
+  c.algo = "hbc";  // BC has no rollouts to train the posterior on
+  c.e_step = "posterior";
+  EXPECT_NE(refusal(c).find("use e_step 'viterbi'"), std::string::npos);
+  c = TrainerConfig();
+  c.final_episodes = 0;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  EXPECT_THROW(read_trainer_config(Config::from_string("itrations: 3")),
+               std::invalid_argument);
+  // threads: auto or a positive count, the message naming what came.
+  EXPECT_TRUE(read_trainer_config(Config::from_string("threads: auto"))
+                  .threads.is_auto());
+  EXPECT_EQ(
+      read_trainer_config(Config::from_string("threads: 3")).threads.count, 3);
+  for (const char* bad : {"threads: 0", "threads: many", "threads: 2.5"}) {
+    try {
+      read_trainer_config(Config::from_string(bad));
+      ADD_FAILURE() << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("expected auto or a positive"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  // The YAML written into checkpoints reads back to the same config.
+  TrainerConfig custom = tiny_config("hgail");
+  custom.threads.count = 3;
+  const TrainerConfig again =
+      read_trainer_config(Config::from_string(trainer_config_to_yaml(custom)));
+  EXPECT_EQ(trainer_config_to_yaml(again), trainer_config_to_yaml(custom));
+}
+
+// One set of defaults: a TrainerConfig{} (what library users and the tests
+// start from) is the configuration the package ships.
+TEST(TrainerConfig, DefaultsAreTheShippedConfig) {
+  const std::string shipped = HAIRL_MODEL_DIR "/../config/hairl.yaml";
+  EXPECT_EQ(
+      trainer_config_to_yaml(TrainerConfig()),
+      trainer_config_to_yaml(read_trainer_config(Config::from_file(shipped))));
+}
+
+// A section named after a task overrides the settings for that task only,
+// whether the task comes from the file or from the caller.
+TEST(TrainerConfig, ATaskSectionOverridesForThatTaskOnly) {
+  const Config file = Config::from_string(
+      "task: hopper\nbc_lr: 0.01\nppo:\n  epochs: 4\n"
+      "walker2d:\n  bc_lr: 0.02\n  ppo:\n    epochs: 6\n");
+  const TrainerConfig hopper = read_trainer_config(file);
+  EXPECT_EQ(hopper.task, "hopper");
+  EXPECT_DOUBLE_EQ(hopper.bc_lr, 0.01);
+  EXPECT_EQ(hopper.ppo.epochs, 4);
+  const TrainerConfig walker = read_trainer_config(file, "walker2d");
+  EXPECT_EQ(walker.task, "walker2d");
+  EXPECT_DOUBLE_EQ(walker.bc_lr, 0.02);
+  EXPECT_EQ(walker.ppo.epochs, 6);
+  EXPECT_EQ(walker.bc_minibatch, hopper.bc_minibatch);
+  EXPECT_DOUBLE_EQ(
+      read_trainer_config(Config::from_string("task: walker2d\n"
+                                              "walker2d: {bc_lr: 0.03}\n"))
+          .bc_lr,
+      0.03);
+  const std::string shipped = HAIRL_MODEL_DIR "/../config/hairl.yaml";
+  EXPECT_FALSE(read_trainer_config(Config::from_file(shipped), "walker2d")
+                   .bc_pretrain_fits_std);
+  // Unknown keys in a section, and a section that would change the task,
+  // are refused by name.
+  const auto message = [](const std::string& yaml) {
+    try {
+      read_trainer_config(Config::from_string(yaml), "walker2d");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message("walker2d: {bc_lrr: 0.1}\n").find("bc_lrr"),
+            std::string::npos);
+  EXPECT_NE(message("walker2d: {task: hopper}\n").find("task"),
+            std::string::npos);
+  EXPECT_NE(message("walker: {bc_lr: 0.1}\n").find("walker"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace hairl

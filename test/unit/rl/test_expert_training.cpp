@@ -1,0 +1,106 @@
+// Expert training: PPO on a task's true reward, stopped and resumed.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../test_helpers.h"
+#include "hairl/io/checkpoint.h"
+#include "hairl/rl/expert_training.h"
+
+namespace hairl {
+namespace {
+
+// A small flat policy, quick to train.
+PolicyConfig small_policy() {
+  PolicyConfig c;
+  c.kind = "flat";
+  c.actor_hidden = {16};
+  c.critic_hidden = {16};
+  c.log_std = "parameter";
+  return c;
+}
+
+std::vector<std::string> rows_without_time(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    // Drop the seconds and steps_per_second columns (3rd and 4th).
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    std::string kept;
+    for (size_t i = 0; i < cells.size(); ++i) {
+      if (i != 2 && i != 3) kept += cells[i] + ",";
+    }
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+TEST(ExpertTraining, AStoppedRunResumesBitForBit) {
+  ExpertConfig config;
+  config.task = "patrol";
+  config.seed = 4;
+  config.eval_every = 2;
+  config.eval_episodes = 2;
+  config.policy = small_policy();
+  config.ppo.envs = 2;
+  config.ppo.steps = 64;
+  config.ppo.minibatch = 32;
+  config.ppo.epochs = 2;
+  config.total_steps = 6 * 128;
+  const std::string straight = testing::TempDir() + "/expert_straight";
+  const std::string stopped = testing::TempDir() + "/expert_stopped";
+  std::filesystem::remove_all(straight);
+  std::filesystem::remove_all(stopped);
+  train_expert(config, HAIRL_MODEL_DIR, straight, nullptr);
+  // Stopped after its evaluation at iteration 4 (the progress callback
+  // runs after state.pt is written), then run again to the end; the
+  // default generator is disturbed in between, as another run would.
+  try {
+    train_expert(config, HAIRL_MODEL_DIR, stopped, [](const ExpertProgress& p) {
+      if (p.iteration == 4) throw std::runtime_error("stop");
+    });
+    FAIL();
+  } catch (const std::runtime_error&) {
+  }
+  torch::randn({100});
+  train_expert(config, HAIRL_MODEL_DIR, stopped, nullptr);
+  EXPECT_EQ(rows_without_time(straight + "/metrics.csv"),
+            rows_without_time(stopped + "/metrics.csv"));
+  const PolicyCheckpoint a = load_policy(straight + "/last.pt");
+  const PolicyCheckpoint b = load_policy(stopped + "/last.pt");
+  const auto pa = a.policy->parameters(), pb = b.policy->parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(pa[i].equal(pb[i]));
+  // Another run's state is refused by name.
+  config.seed = 5;
+  try {
+    train_expert(config, HAIRL_MODEL_DIR, stopped, nullptr);
+    FAIL();
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "holds a run of another configuration ('seed: 4', not "
+                  "'seed: 5')"),
+              std::string::npos)
+        << e.what();
+  }
+  // Another thread count is the same run.
+  config.seed = 4;
+  config.threads.count = 2;
+  EXPECT_NO_THROW(train_expert(config, HAIRL_MODEL_DIR, stopped, nullptr));
+  // The composed expert's kind is not trained.
+  config.policy.kind = "antpush_expert";
+  EXPECT_THROW(train_expert(config, HAIRL_MODEL_DIR, stopped, nullptr),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hairl
