@@ -1,0 +1,16 @@
+task: antpush
+algo: gail
+seed: 0
+iterations: 150
+env_steps: 614400
+seconds: 1601.228551
+demo_steps: 10180
+demo_return: 113.4194366
+best_eval_return: 107.8148943
+final_episodes: 20
+final_mean: -7.349518668
+final_std: 5.689087577
+final_min: -16.85078972
+final_max: 0.08006825654
+final_success_rate: 0
+policy: /work/main/bench/results/table1/antpush_gail_s0/policy.pt

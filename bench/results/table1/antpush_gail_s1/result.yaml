@@ -1,0 +1,16 @@
+task: antpush
+algo: gail
+seed: 1
+iterations: 150
+env_steps: 614400
+seconds: 1744.740504
+demo_steps: 10264
+demo_return: 113.8111145
+best_eval_return: 111.5733435
+final_episodes: 20
+final_mean: -6.121492448
+final_std: 5.851549211
+final_min: -15.23220872
+final_max: 3.553365966
+final_success_rate: 0
+policy: /work/main/bench/results/table1/antpush_gail_s1/policy.pt

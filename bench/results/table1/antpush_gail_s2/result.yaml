@@ -1,0 +1,16 @@
+task: antpush
+algo: gail
+seed: 2
+iterations: 150
+env_steps: 614400
+seconds: 1034.687731
+demo_steps: 10150
+demo_return: 113.9048859
+best_eval_return: 116.5719866
+final_episodes: 20
+final_mean: 0.7168235414
+final_std: 4.733549843
+final_min: -12.0520007
+final_max: 11.25657842
+final_success_rate: 0
+policy: /work/main/bench/results/table1/antpush_gail_s2/policy.pt
