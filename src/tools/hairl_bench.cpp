@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hairl/sim/env.h"
@@ -121,8 +122,12 @@ int main(int argc, char** argv) {
               raw_env_rate / env_rate, skip);
 
   // Batches: timed against a raw replay of exactly the physics they did.
-  for (int count : {1, 8, 64}) {
-    hairl::EnvBatch batch(model, task, count, 0);
+  // With two threads the batch steps in two slices at once: its cost per
+  // env step falls below the one-thread replay's.
+  for (auto [count, threads] :
+       {std::pair{1, 1}, std::pair{8, 1}, std::pair{8, 2}, std::pair{64, 1},
+        std::pair{64, 2}}) {
+    hairl::EnvBatch batch(model, task, count, 0, threads);
     hairl::RowMatrix actions(count, batch.action_size());
     const int batch_steps = std::max(1, steps / count);
     const mjModel& m = *model;
@@ -162,7 +167,8 @@ int main(int argc, char** argv) {
     }
     const double rate = batch_steps * count / best;
     char label[64];
-    std::snprintf(label, sizeof(label), "batch of %d envs (env steps)", count);
+    std::snprintf(label, sizeof(label), "batch of %d envs, %d thread%s", count,
+                  threads, threads == 1 ? "" : "s");
     std::printf("%-34s %14.0f %17.3f x %d\n", label, rate, best / best_replay,
                 skip);
   }
