@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # make run: H-AIRL on Hopper from the shipped demos through train.launch, at
-# a smoke budget (ITERATIONS, default 250: about 5 minutes on 2 cores, where
-# the policy measured above half the demos' return on seeds 0, 1 and 2; the
+# a smoke budget (ITERATIONS, default 200: about 5.5 minutes on 2 cores,
+# where the policy measured above half the demos' return on seeds 0, 1 and 2; the
 # paper's protocol is train.launch's default 2,000), ending in the
 # evaluation table, a video and a still of the learned policy in its
 # options' colours, and the paths of the checkpoint, metrics and curve.
@@ -12,7 +12,7 @@ port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1
 mkdir -p "$ROS_HOME"
 output="$(realpath -m "$ROS_HOME/../runs")/make_run"
 rm -rf "$output"  # this script's own scratch run
-roslaunch -p "$port" hairl train.launch iterations:="${ITERATIONS:-250}" \
+roslaunch -p "$port" hairl train.launch iterations:="${ITERATIONS:-200}" \
   output:="$output" ${RUN_ARGS:-}
 test -f "$output/result.yaml" || { echo "make run: the run did not finish" >&2; exit 1; }
 video="$output/final.mp4"

@@ -1,0 +1,19 @@
+task: hopper
+algo: hairl
+seed: 0
+iterations: 200
+env_steps: 819200
+seconds: 469.5547864
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3250.709657
+final_episodes: 20
+final_mean: 2872.299653
+final_std: 23.87535846
+final_min: 2834.264081
+final_max: 2931.098324
+sampled_options_mean: 2751.89848
+sampled_options_std: 134.7387445
+sampled_options_min: 2435.293878
+sampled_options_max: 3036.635605
+policy: (not kept)

@@ -1,0 +1,19 @@
+task: hopper
+algo: hairl
+seed: 1
+iterations: 200
+env_steps: 819200
+seconds: 489.3052029
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3426.093796
+final_episodes: 20
+final_mean: 2303.577593
+final_std: 671.9458599
+final_min: 1320.057043
+final_max: 3140.44721
+sampled_options_mean: 2866.729443
+sampled_options_std: 788.9413231
+sampled_options_min: 399.5113754
+sampled_options_max: 3319.381012
+policy: (not kept)

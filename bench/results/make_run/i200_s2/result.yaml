@@ -1,0 +1,19 @@
+task: hopper
+algo: hairl
+seed: 2
+iterations: 200
+env_steps: 819200
+seconds: 447.596171
+demo_steps: 1000
+demo_return: 3591.253876
+best_eval_return: 3374.873605
+final_episodes: 20
+final_mean: 2595.672765
+final_std: 469.9353339
+final_min: 1370.261803
+final_max: 2855.695281
+sampled_options_mean: 2830.483048
+sampled_options_std: 545.1441822
+sampled_options_min: 485.4410237
+sampled_options_max: 3119.331794
+policy: (not kept)
