@@ -70,11 +70,16 @@ add_library(hairl_learning
   src/io/checkpoint.cpp
   src/io/learning_curve.cpp
   src/io/metrics.cpp
+  src/il/adversarial_reward.cpp
+  src/il/behaviour_cloning.cpp
+  src/il/demo_batch.cpp
   src/il/estep.cpp
   src/il/label_agreement.cpp
   src/il/progress.cpp
   src/il/run_summary.cpp
   src/il/trainer.cpp
+  src/il/trainer_config.cpp
+  src/il/trainer_state.cpp
   src/nn/antpush_expert.cpp
   src/nn/discriminator.cpp
   src/nn/flat_policy.cpp
@@ -90,6 +95,7 @@ add_library(hairl_learning
   src/rl/gae.cpp
   src/rl/policy_runner.cpp
   src/rl/ppo.cpp
+  src/rl/ppo_run.cpp
   src/rl/reward_scaler.cpp
   src/rl/segments.cpp)
 target_link_libraries(hairl_learning PUBLIC hairl_core ${TORCH_LIBRARIES}

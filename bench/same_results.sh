@@ -4,6 +4,10 @@
 #   bash bench/same_results.sh record DIR    # before the change
 #   bash bench/same_results.sh compare DIR   # after it: same rows, same weights?
 #
+# Its short form is a test (Tools.EveryAlgoGivesItsRecordedResults):
+#   ITERATIONS=10 EXPERT_STEPS=20480 bash bench/same_results.sh \
+#     compare test/data/same_results_short
+#
 # Runs hairl_train for every algo (Hopper, seed 0, the shipped demos,
 # ITERATIONS, default 150: every phase runs many times) and train_expert
 # (Hopper, seed 0, EXPERT_STEPS, default 204,800), one thread each. record

@@ -16,7 +16,7 @@ constexpr double kRawScale = 1000.0;
 constexpr float kExcluded = -1e4f;
 
 PolicyConfig skill_config(PolicyConfig config) {
-  config.kind = "flat";
+  config.kind = PolicyKind::kFlat;
   config.options = 1;
   return config;
 }
@@ -24,7 +24,7 @@ PolicyConfig skill_config(PolicyConfig config) {
 
 PolicyConfig antpush_expert_config(const PolicyConfig& skill_config) {
   PolicyConfig config = skill_config;
-  config.kind = "antpush_expert";
+  config.kind = PolicyKind::kAntPushExpert;
   config.options = kAntPushStages;
   return config;
 }
@@ -48,7 +48,7 @@ AntPushExpertImpl::AntPushExpertImpl(int observation_size, int action_size,
 }
 
 void AntPushExpertImpl::set_skill(PolicyImpl& skill) {
-  if (skill.config().kind != "flat" ||
+  if (skill.config().kind != PolicyKind::kFlat ||
       skill.observation_size() != kAntGoalFeatures ||
       skill.action_size() != kAntActions) {
     throw std::invalid_argument(
@@ -56,7 +56,7 @@ void AntPushExpertImpl::set_skill(PolicyImpl& skill) {
         std::to_string(kAntGoalFeatures) +
         " observations, 8 actions); got "
         "a " +
-        skill.config().kind + " policy of " +
+        enum_name(skill.config().kind) + " policy of " +
         std::to_string(skill.observation_size()) + " and " +
         std::to_string(skill.action_size()));
   }

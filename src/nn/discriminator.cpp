@@ -18,10 +18,6 @@ void DiscriminatorConfig::validate() const {
           "discriminator config: hidden widths must be positive");
     }
   }
-  if (activation != "relu" && activation != "tanh") {
-    throw std::invalid_argument("discriminator config: activation is '" +
-                                activation + "'; expected 'relu' or 'tanh'");
-  }
 }
 
 DiscriminatorImpl::DiscriminatorImpl(int observation_size, int action_size,

@@ -3,20 +3,20 @@
 #include <torch/nn/modules/activation.h>
 #include <torch/nn/modules/linear.h>
 
-#include <stdexcept>
-
 namespace hairl {
 
+const EnumNames<Activation>& enum_names(Activation) {
+  static const EnumNames<Activation> names = {{Activation::kRelu, "relu"},
+                                              {Activation::kTanh, "tanh"}};
+  return names;
+}
+
 MlpImpl::MlpImpl(int inputs, const std::vector<int>& hidden, int outputs,
-                 const std::string& activation) {
-  if (activation != "relu" && activation != "tanh") {
-    throw std::invalid_argument("activation is '" + activation +
-                                "'; expected 'relu' or 'tanh'");
-  }
+                 Activation activation) {
   int width = inputs;
   for (int h : hidden) {
     layers_->push_back(torch::nn::Linear(width, h));
-    if (activation == "relu") {
+    if (activation == Activation::kRelu) {
       layers_->push_back(torch::nn::ReLU());
     } else {
       layers_->push_back(torch::nn::Tanh());

@@ -27,10 +27,21 @@ torch::Tensor gaussian_log_density(const GaussianParams& params,
 }
 }  // namespace
 
+const EnumNames<PolicyKind>& enum_names(PolicyKind) {
+  static const EnumNames<PolicyKind> names = {
+      {PolicyKind::kOption, "option"},
+      {PolicyKind::kFlat, "flat"},
+      {PolicyKind::kAntPushExpert, "antpush_expert"}};
+  return names;
+}
+
+const EnumNames<LogStd>& enum_names(LogStd) {
+  static const EnumNames<LogStd> names = {{LogStd::kState, "state"},
+                                          {LogStd::kParameter, "parameter"}};
+  return names;
+}
+
 void PolicyConfig::validate() const {
-  require(
-      kind == "option" || kind == "flat" || kind == "antpush_expert",
-      "kind is '" + kind + "'; expected 'option', 'flat' or 'antpush_expert'");
   require(options >= 1,
           "options is " + std::to_string(options) + "; expected at least 1");
   require(embedding >= 1 && heads >= 1 && embedding % heads == 0,
@@ -44,10 +55,6 @@ void PolicyConfig::validate() const {
           "actor_hidden and critic_hidden need at least one layer");
   for (int h : actor_hidden) require(h > 0, "hidden widths must be positive");
   for (int h : critic_hidden) require(h > 0, "hidden widths must be positive");
-  require(activation == "relu" || activation == "tanh",
-          "activation is '" + activation + "'; expected 'relu' or 'tanh'");
-  require(log_std == "state" || log_std == "parameter",
-          "log_std is '" + log_std + "'; expected 'state' or 'parameter'");
   require(log_std_min < log_std_max, "log_std_min must be below log_std_max");
   require(mean_limit > 0, "mean_limit must be positive");
 }
@@ -101,7 +108,7 @@ GaussianParams PolicyImpl::gaussian_head(
     const torch::Tensor& actor_output,
     const torch::Tensor& log_std_parameter) const {
   GaussianParams params;
-  if (config_.log_std == "state") {
+  if (config_.log_std == LogStd::kState) {
     params.mean = actor_output.narrow(-1, 0, action_size_);
     params.log_std = actor_output.narrow(-1, action_size_, action_size_);
   } else {
@@ -109,7 +116,7 @@ GaussianParams PolicyImpl::gaussian_head(
     params.log_std = log_std_parameter.expand_as(actor_output);
   }
   params.mean = params.mean.clamp(-config_.mean_limit, config_.mean_limit);
-  if (config_.log_std == "state") {
+  if (config_.log_std == LogStd::kState) {
     // A soft upper bound: a hard clamp has zero gradient above it, and a
     // head output that drifts there would hold the std at its maximum for
     // good (measured: PPO on a flat learned reward parks it there).
@@ -130,7 +137,7 @@ void PolicyImpl::set_log_std_max(double log_std_max) {
 }
 
 torch::Tensor PolicyImpl::make_log_std(MlpImpl& actor) {
-  if (config_.log_std == "state") {
+  if (config_.log_std == LogStd::kState) {
     torch::NoGradGuard no_grad;
     torch::nn::Linear& out = actor.output_layer();
     out->bias.narrow(0, action_size_, action_size_).fill_(config_.log_std_init);
@@ -144,13 +151,15 @@ torch::Tensor PolicyImpl::make_log_std(MlpImpl& actor) {
 Policy make_policy(int observation_size, int action_size,
                    const PolicyConfig& config) {
   config.validate();
-  if (config.kind == "flat") {
-    return std::make_shared<FlatPolicyImpl>(observation_size, action_size,
-                                            config);
-  }
-  if (config.kind == "antpush_expert") {
-    return std::make_shared<AntPushExpertImpl>(observation_size, action_size,
-                                               config);
+  switch (config.kind) {
+    case PolicyKind::kFlat:
+      return std::make_shared<FlatPolicyImpl>(observation_size, action_size,
+                                              config);
+    case PolicyKind::kAntPushExpert:
+      return std::make_shared<AntPushExpertImpl>(observation_size, action_size,
+                                                 config);
+    case PolicyKind::kOption:
+      break;
   }
   return std::make_shared<OptionPolicyImpl>(observation_size, action_size,
                                             config);

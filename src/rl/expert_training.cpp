@@ -8,27 +8,25 @@
 #include <numeric>
 #include <sstream>
 
+#include "hairl/core/random.h"
 #include "hairl/io/checked_file.h"
 #include "hairl/io/checkpoint.h"
 #include "hairl/io/metrics.h"
 #include "hairl/nn/threads.h"
 #include "hairl/rl/collector.h"
+#include "hairl/rl/ppo_run.h"
 #include "hairl/rl/reward_scaler.h"
+#include "hairl/sim/task.h"
 
 namespace hairl {
 
 namespace {
-// Evaluation seeds apart from the training environments' and from the
-// final report's, so the checkpoint choice does not flatter the report.
-constexpr uint64_t kSelectionSeedStream = 1000;
-constexpr uint64_t kReportSeedStream = 2000;
 constexpr const char* kStateKind = "expert";
 constexpr uint32_t kStateVersion = 1;
 
 // What a stopped run needs to go on bit for bit (written after every
 // evaluation, atomically): counters, LibTorch's generator (the rollouts and
-// minibatches draw from it), the policy, the optimisers, the environments
-// and the reward scaler.
+// minibatches draw from it) and the PPO run.
 struct ExpertState {
   int iteration = 0;
   uint64_t env_steps = 0;
@@ -57,8 +55,7 @@ std::string first_difference(const std::string& stored,
 }
 
 void save_state(const std::string& path, const ExpertConfig& config,
-                const ExpertState& state, PolicyImpl& policy, const Ppo& ppo,
-                const Collector& collector, const RewardScaler& scaler) {
+                const ExpertState& state, const PpoRun& run) {
   torch::serialize::OutputArchive archive;
   archive.write("run", c10::IValue(run_identity(config)));
   archive.write("counters",
@@ -68,49 +65,32 @@ void save_state(const std::string& path, const ExpertConfig& config,
   archive.write("figures",
                 torch::from_blob(figures, {2}, torch::kDouble).clone());
   archive.write("torch_rng", at::detail::getDefaultCPUGenerator().get_state());
-  torch::serialize::OutputArchive nets, optimizers, envs, rewards;
-  policy.save(nets);
-  archive.write("policy", nets);
-  ppo.save(optimizers);
-  archive.write("ppo", optimizers);
-  collector.save(envs);
-  archive.write("collector", envs);
-  scaler.save(rewards);
-  archive.write("reward_scaler", rewards);
+  run.save(archive);
   std::ostringstream payload;
   archive.save_to(payload);
   write_checked_file(path, kStateKind, kStateVersion, payload.str());
 }
 
 ExpertState load_state(const std::string& path, const ExpertConfig& config,
-                       PolicyImpl& policy, Ppo& ppo, Collector& collector,
-                       RewardScaler& scaler) {
+                       PpoRun& run) {
   const std::string payload =
       read_checked_file(path, kStateKind, kStateVersion);
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(payload.data(), payload.size());
-    c10::IValue run;
-    archive.read("run", run);
-    if (run.toStringRef() != run_identity(config)) {
+    c10::IValue identity;
+    archive.read("run", identity);
+    if (identity.toStringRef() != run_identity(config)) {
       throw std::invalid_argument(
           "it holds a run of another configuration (" +
-          first_difference(run.toStringRef(), run_identity(config)) +
+          first_difference(identity.toStringRef(), run_identity(config)) +
           "); use another output folder or the run's own configuration");
     }
     torch::Tensor counters, figures, rng;
     archive.read("counters", counters);
     archive.read("figures", figures);
     archive.read("torch_rng", rng);
-    torch::serialize::InputArchive nets, optimizers, envs, rewards;
-    archive.read("policy", nets);
-    policy.load(nets);
-    archive.read("ppo", optimizers);
-    ppo.load(optimizers);
-    archive.read("collector", envs);
-    collector.load(envs);
-    archive.read("reward_scaler", rewards);
-    scaler.load(rewards);
+    run.load(archive);
     at::Generator generator = at::detail::getDefaultCPUGenerator();
     generator.set_state(rng);
     ExpertState state;
@@ -135,9 +115,9 @@ void ExpertConfig::validate() const {
         "expert config: total_steps, eval_every and eval_episodes must be "
         "positive, threads auto or positive");
   }
-  if (policy.kind != "flat") {
+  if (policy.kind != PolicyKind::kFlat) {
     throw std::invalid_argument("expert config: policy.kind is '" +
-                                policy.kind +
+                                std::string(enum_name(policy.kind)) +
                                 "'; train_expert trains flat policies");
   }
   make_task(task);  // throws for an unknown task
@@ -168,20 +148,18 @@ ExpertResult train_expert(
   torch::manual_seed(config.seed);
   std::filesystem::create_directories(output_dir);
 
-  std::shared_ptr<const Task> task = make_task(config.task);
-  ModelPtr model = load_model(model_dir + "/" + task->model_file());
   const PpoConfig& ppo_config = config.ppo;
-  Collector collector(model, task, ppo_config.envs, derive_seed(config.seed, 1),
-                      threads);
-  Policy policy = make_policy(collector.observation_size(),
-                              collector.action_size(), config.policy);
-  Ppo ppo(policy, ppo_config);
-  RewardScaler scaler(ppo_config.envs, ppo_config.gamma);
+  PpoRun run(config.task, model_dir, config.seed, threads, config.policy,
+             ppo_config);
   const std::string state_path = output_dir + "/state.pt";
   ExpertState state;
   if (std::filesystem::exists(state_path)) {
-    state = load_state(state_path, config, *policy, ppo, collector, scaler);
+    state = load_state(state_path, config, run);
   }
+  const std::string best_path = output_dir + "/expert.pt";
+  PeriodicEvaluation evaluation(run, config.seed, config.eval_every,
+                                config.eval_episodes, best_path);
+  evaluation.restore_best_return(state.best_return);
   CsvLog log(
       output_dir + "/metrics.csv",
       {"iteration", "env_steps", "seconds", "steps_per_second", "train_return",
@@ -193,7 +171,6 @@ ExpertResult train_expert(
       static_cast<uint64_t>(ppo_config.envs) * ppo_config.steps;
   const int iterations = static_cast<int>(
       (config.total_steps + per_iteration - 1) / per_iteration);
-  const std::string best_path = output_dir + "/expert.pt";
   // A resumed run's clock goes on from the seconds it had spent.
   const auto start =
       std::chrono::steady_clock::now() -
@@ -206,16 +183,18 @@ ExpertResult train_expert(
   p.env_steps = state.env_steps;
   p.seconds = state.seconds;
   for (int it = state.iteration; it < iterations; ++it) {
-    const Rollout rollout = collector.collect(*policy, ppo_config.steps,
-                                              ppo_config.normalize_observations,
-                                              ppo_config.clip_actions);
+    const Rollout rollout = run.collector->collect(
+        *run.policy, ppo_config.steps, ppo_config.normalize_observations,
+        ppo_config.clip_actions);
     const torch::Tensor rewards =
         ppo_config.normalize_rewards
-            ? scaler.scale(rollout.env_rewards,
-                           rollout.terminated.logical_or(rollout.truncated),
-                           rollout.steps)
+            ? run.scaler->scale(
+                  rollout.env_rewards,
+                  rollout.terminated.logical_or(rollout.truncated),
+                  rollout.steps)
             : rollout.env_rewards;
-    p.ppo = ppo.update(rollout, rewards, static_cast<double>(it) / iterations);
+    p.ppo =
+        run.ppo->update(rollout, rewards, static_cast<double>(it) / iterations);
 
     p.iteration = it + 1;
     p.env_steps = p.iteration * per_iteration;
@@ -229,19 +208,12 @@ ExpertResult train_expert(
                          : std::accumulate(rollout.episode_returns.begin(),
                                            rollout.episode_returns.end(), 0.0) /
                                rollout.episode_returns.size();
-    p.evaluated =
-        p.iteration % config.eval_every == 0 || p.iteration == iterations;
+    p.evaluated = evaluation.due(p.iteration, p.iteration == iterations);
     if (p.evaluated) {
-      const EpisodeStats eval =
-          evaluate_policy(*policy, model, task, config.eval_episodes,
-                          derive_seed(config.seed, kSelectionSeedStream),
-                          ActMode::kDeterministic);
+      const EpisodeStats eval = evaluation.evaluate(p.env_steps);
       p.eval_return = eval.mean();
       p.eval_std = eval.std();
-      if (p.eval_return > p.best_return) {
-        p.best_return = p.eval_return;
-        save_policy(best_path, config.task, *policy, p.env_steps);
-      }
+      p.best_return = evaluation.best_return();
     }
     log.row({double(p.iteration), double(p.env_steps), p.seconds,
              p.steps_per_second, p.train_return,
@@ -253,11 +225,11 @@ ExpertResult train_expert(
       state.env_steps = p.env_steps;
       state.seconds = p.seconds;
       state.best_return = p.best_return;
-      save_state(state_path, config, state, *policy, ppo, collector, scaler);
+      save_state(state_path, config, state, run);
     }
     if (progress) progress(p);
   }
-  save_policy(output_dir + "/last.pt", config.task, *policy, p.env_steps);
+  save_policy(output_dir + "/last.pt", config.task, *run.policy, p.env_steps);
 
   ExpertResult result;
   result.checkpoint = best_path;
@@ -265,8 +237,8 @@ ExpertResult train_expert(
   result.seconds = p.seconds;
   PolicyCheckpoint best = load_policy(best_path);
   result.final_eval = evaluate_policy(
-      *best.policy, model, task, config.eval_episodes,
-      derive_seed(config.seed, kReportSeedStream), ActMode::kDeterministic);
+      *best.policy, run.model, run.task, config.eval_episodes,
+      derive_seed(config.seed, seed_stream::kReport), ActMode::kDeterministic);
   return result;
 }
 

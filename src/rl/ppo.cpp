@@ -21,13 +21,16 @@ void PpoConfig::validate() const {
   require(clip > 0, "clip must be positive");
   require(lr_high > 0 && lr_low > 0 && lr_critic > 0,
           "learning rates must be positive");
-  require(
-      lr_schedule == "linear" || lr_schedule == "constant",
-      "lr_schedule is '" + lr_schedule + "'; expected 'linear' or 'constant'");
   require(max_grad_norm > 0, "max_grad_norm must be positive");
   require(value_clip >= 0 && target_kl >= 0 && entropy_high >= 0 &&
               entropy_low >= 0,
           "value_clip, target_kl and entropy weights must be >= 0");
+}
+
+const EnumNames<LrSchedule>& enum_names(LrSchedule) {
+  static const EnumNames<LrSchedule> names = {
+      {LrSchedule::kLinear, "linear"}, {LrSchedule::kConstant, "constant"}};
+  return names;
 }
 
 struct Ppo::Optimizers {
@@ -84,8 +87,9 @@ Ppo::~Ppo() = default;
 
 PpoStats Ppo::update(const Rollout& rollout, const torch::Tensor& rewards,
                      double progress, c10::optional<at::Generator> generator) {
-  const double scale =
-      config_.lr_schedule == "linear" ? std::max(0.0, 1.0 - progress) : 1.0;
+  const double scale = config_.lr_schedule == LrSchedule::kLinear
+                           ? std::max(0.0, 1.0 - progress)
+                           : 1.0;
   set_lr(optimizers_->high.get(), config_.lr_high * scale);
   set_lr(optimizers_->low.get(), config_.lr_low * scale);
   set_lr(optimizers_->critic.get(), config_.lr_critic * scale);

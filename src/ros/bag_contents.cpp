@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "hairl/core/text.h"
 #include "hairl/ros/demo_bag.h"
 
 namespace hairl {
@@ -15,9 +16,7 @@ BagContents read_bag(const std::string& path, bool joints) {
   // A .active file that opens (its recorder was stopped, or it has been
   // reindexed) is read like any bag: the loader keeps whole episodes only.
   const std::string active = ".active";
-  const bool unfinished =
-      path.size() > active.size() &&
-      path.compare(path.size() - active.size(), active.size(), active) == 0;
+  const bool unfinished = ends_with(path, active);
   rosbag::Bag bag;
   try {
     bag.open(path, rosbag::bagmode::Read);

@@ -5,12 +5,13 @@
 #include <unordered_map>
 #include <utility>
 
+#include "hairl/core/text.h"
+
 namespace hairl {
 
 ModelPtr load_model(const std::string& path) {
   char error[1024] = "";
-  const bool binary =
-      path.size() > 4 && path.compare(path.size() - 4, 4, ".mjb") == 0;
+  const bool binary = ends_with(path, ".mjb");
   mjModel* model =
       binary ? mj_loadModel(path.c_str(), nullptr)
              : mj_loadXML(path.c_str(), nullptr, error, sizeof(error));

@@ -48,23 +48,24 @@ int main(int argc, char** argv) {
       "calls)\n",
       calls);
   std::printf("%-44s %12s %10s\n", "policy", "latency (us)", "target");
-  for (const char* kind : {"option", "flat"}) {
+  for (const hairl::PolicyKind kind :
+       {hairl::PolicyKind::kOption, hairl::PolicyKind::kFlat}) {
+    const bool option = kind == hairl::PolicyKind::kOption;
     hairl::PolicyConfig config;  // the defaults: the paper's sizes
     config.kind = kind;
     hairl::Policy policy = hairl::make_policy(11, 3, config);
-    const std::string path = dir + "/" + kind + ".pt";
+    const std::string path = dir + "/" + enum_name(kind) + ".pt";
     hairl::save_policy(path, "hopper", *policy, 0);
     hairl::PolicyRunner runner(path);
     for (bool deterministic : {true, false}) {
       runner.set_deterministic(deterministic);
       char label[96];
-      std::snprintf(
-          label, sizeof(label), "%s (N = %d), %s",
-          std::string(kind) == "option" ? "hierarchical SA" : "flat MLP",
-          runner.num_options(), deterministic ? "deterministic" : "sampling");
+      std::snprintf(label, sizeof(label), "%s (N = %d), %s",
+                    option ? "hierarchical SA" : "flat MLP",
+                    runner.num_options(),
+                    deterministic ? "deterministic" : "sampling");
       std::printf("%-44s %12.1f %10s\n", label,
-                  median_latency_us(runner, calls),
-                  std::string(kind) == "option" ? "< 100" : "");
+                  median_latency_us(runner, calls), option ? "< 100" : "");
     }
   }
   std::filesystem::remove_all(dir);

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "arguments.h"
+#include "hairl/core/text.h"
 #include "hairl/rl/evaluation.h"
 #include "hairl/ros/bag_poses.h"
 #include "hairl/sim/model.h"
@@ -37,11 +38,6 @@ int usage() {
                "[--size WxH] [--camera track|top|NAME] [--frames DIR] "
                "[--models DIR]\n");
   return 2;
-}
-
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() &&
-         s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 // The bag's first `episodes` episodes, their poses set by joint-state name.
@@ -74,7 +70,7 @@ hairl::EpisodeFilm bag_film(const hairl::BagPoses& poses, const mjModel& model,
 int main(int argc, char** argv) {
   if (argc < 3) return usage();
   const std::string source = argv[1], mp4 = argv[2];
-  const bool from_bag = ends_with(source, ".bag");
+  const bool from_bag = hairl::ends_with(source, ".bag");
   int64_t episodes = 1;
   uint64_t seed = 0;
   hairl::ActMode mode = hairl::ActMode::kDeterministic;

@@ -13,6 +13,8 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace hairl {
@@ -27,6 +29,47 @@ struct ThreadCount {
   // `what` (a config key, a command-line flag) otherwise.
   static ThreadCount parse(const std::string& text, const std::string& what);
 };
+
+// A setting with a fixed set of values is an enum spelled by name in YAML.
+// Beside the enum, declare (found by argument-dependent lookup)
+//
+//   const EnumNames<Kind>& enum_names(Kind);  // every value with its name
+//
+// and visit() takes the field like any other.
+template <class E>
+using EnumNames = std::vector<std::pair<E, const char*>>;
+
+// The name of `value`.
+template <class E>
+const char* enum_name(E value) {
+  for (const auto& [known, name] : enum_names(value)) {
+    if (known == value) return name;
+  }
+  return "?";
+}
+
+// The names of E's values, quoted: "'a', 'b' or 'c'".
+template <class E>
+std::string enum_choices() {
+  const EnumNames<E>& names = enum_names(E{});
+  std::string text;
+  for (size_t i = 0; i < names.size(); ++i) {
+    text += i == 0 ? "" : i + 1 == names.size() ? " or " : ", ";
+    text += "'" + std::string(names[i].second) + "'";
+  }
+  return text;
+}
+
+// The value named `text`; throws std::invalid_argument naming `what` (a
+// config key, a command-line flag), the text and the names expected.
+template <class E>
+E parse_enum(const std::string& text, const std::string& what) {
+  for (const auto& [value, name] : enum_names(E{})) {
+    if (text == name) return value;
+  }
+  throw std::invalid_argument(what + " is '" + text + "'; expected " +
+                              enum_choices<E>());
+}
 
 class Config {
  public:
@@ -53,6 +96,13 @@ class Config {
   void read(const std::string& key, std::vector<int>& value) const;
   // "auto" or a positive integer.
   void read(const std::string& key, ThreadCount& value) const;
+  // One of the enum's names (see EnumNames above).
+  template <class E, class = std::enable_if_t<std::is_enum_v<E>>>
+  void read(const std::string& key, E& value) const {
+    std::string name = enum_name(value);
+    read(key, name);
+    value = parse_enum<E>(name, origin() + ": " + key);
+  }
 
   // Throws std::invalid_argument listing the keys of this section that
   // are not in `known`.
@@ -108,7 +158,11 @@ struct YamlWriter {
   }
   template <class T>
   void operator()(const char* key, const T& value) {
-    out << key << ": " << value << "\n";
+    if constexpr (std::is_enum_v<T>) {
+      (*this)(key, std::string(enum_name(value)));
+    } else {
+      out << key << ": " << value << "\n";
+    }
   }
 };
 }  // namespace detail

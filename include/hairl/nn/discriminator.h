@@ -22,7 +22,7 @@ namespace hairl {
 
 struct DiscriminatorConfig {
   std::vector<int> hidden = {256, 256};
-  std::string activation = "relu";  // relu | tanh
+  Activation activation = Activation::kRelu;
 
   template <class V>
   void visit(V& v) {

@@ -5,16 +5,20 @@
 #include <torch/nn/modules/container/sequential.h>
 #include <torch/nn/modules/linear.h>
 
-#include <string>
 #include <vector>
+
+#include "hairl/core/config.h"
 
 namespace hairl {
 
+enum class Activation { kRelu, kTanh };
+const EnumNames<Activation>& enum_names(Activation);
+
 class MlpImpl : public torch::nn::Module {
  public:
-  // `activation`: "relu" or "tanh"; none after the last layer.
+  // `activation` between the layers, none after the last one.
   MlpImpl(int inputs, const std::vector<int>& hidden, int outputs,
-          const std::string& activation);
+          Activation activation);
   torch::Tensor forward(const torch::Tensor& x);
   // The last Linear layer, for output-specific initialisation.
   torch::nn::Linear& output_layer() { return output_; }

@@ -17,11 +17,18 @@
 
 namespace hairl {
 
+// "option": the SA hierarchical policy (attention high level, Gaussian low
+// level per option); "flat": one MLP Gaussian policy and value;
+// "antpush_expert": AntPush's composed expert (nn/antpush_expert.h).
+enum class PolicyKind { kOption, kFlat, kAntPushExpert };
+const EnumNames<PolicyKind>& enum_names(PolicyKind);
+// The low level's log-std: "state", a head on the state (the paper's low
+// level); "parameter", one learned vector (the usual PPO expert).
+enum class LogStd { kState, kParameter };
+const EnumNames<LogStd>& enum_names(LogStd);
+
 struct PolicyConfig {
-  // "option": the SA hierarchical policy (attention high level, Gaussian low
-  // level per option); "flat": one MLP Gaussian policy and value;
-  // "antpush_expert": AntPush's composed expert (nn/antpush_expert.h).
-  std::string kind = "option";
+  PolicyKind kind = PolicyKind::kOption;
   int options = 4;        // N; a flat policy has 1
   int embedding = 40;     // E: width of the option context matrix W_C
   int heads = 1;          // attention heads (must divide E)
@@ -31,10 +38,8 @@ struct PolicyConfig {
   double dropout = 0.0;
   std::vector<int> actor_hidden = {64, 64};
   std::vector<int> critic_hidden = {64, 64};
-  std::string activation = "relu";  // relu | tanh
-  // "state": a log-std head on the state (the paper's low level);
-  // "parameter": one learned log-std vector (the usual PPO expert).
-  std::string log_std = "state";
+  Activation activation = Activation::kRelu;
+  LogStd log_std = LogStd::kState;
   double log_std_init = 0.0;  // the initial log-std (both modes)
   double log_std_min = -20.0;
   double log_std_max = 0.0;
@@ -74,7 +79,7 @@ class PolicyImpl : public torch::nn::Module {
   int observation_size() const { return observation_size_; }
   int action_size() const { return action_size_; }
   int num_options() const {
-    return config_.kind == "flat" ? 1 : config_.options;
+    return config_.kind == PolicyKind::kFlat ? 1 : config_.options;
   }
   // The index of the dummy "no previous option" (Z_0 = N).
   int initial_option() const { return num_options(); }
@@ -111,7 +116,7 @@ class PolicyImpl : public torch::nn::Module {
   GaussianParams gaussian_head(const torch::Tensor& actor_output,
                                const torch::Tensor& log_std_parameter) const;
   int actor_outputs() const {
-    return config_.log_std == "state" ? 2 * action_size_ : action_size_;
+    return config_.log_std == LogStd::kState ? 2 * action_size_ : action_size_;
   }
   // "parameter" mode: a registered log-std vector at log_std_init. "state"
   // mode: the actor's log-std outputs start near log_std_init (their bias,

@@ -23,7 +23,7 @@ struct ExpertConfig {
   PolicyConfig policy;
   PpoConfig ppo;
 
-  ExpertConfig() { policy.kind = "flat"; }
+  ExpertConfig() { policy.kind = PolicyKind::kFlat; }
   template <class V>
   void visit(V& v) {
     v("task", task);

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "hairl/core/config.h"
 #include "hairl/nn/policy.h"
 #include "hairl/rl/rollout.h"
 
@@ -19,6 +20,11 @@ class OutputArchive;
 }  // namespace torch::serialize
 
 namespace hairl {
+
+// The learning rates over a run: linear, to 0 at the last iteration, or
+// constant.
+enum class LrSchedule { kLinear, kConstant };
+const EnumNames<LrSchedule>& enum_names(LrSchedule);
 
 struct PpoConfig {
   int envs = 8;     // environments stepped together
@@ -31,8 +37,7 @@ struct PpoConfig {
   double lr_high = 3e-4;
   double lr_low = 3e-4;
   double lr_critic = 3e-4;
-  std::string lr_schedule =
-      "linear";  // linear (to 0 at the last iteration) | constant
+  LrSchedule lr_schedule = LrSchedule::kLinear;
   double adam_eps = 1e-5;
   double entropy_high = 0.0;  // entropy bonus weights
   double entropy_low = 0.0;

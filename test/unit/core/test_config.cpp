@@ -64,7 +64,7 @@ TEST(Config, RefusesUnknownKeysWrongTypesAndBadValues) {
 
 TEST(Config, YamlRoundTripIsExact) {
   PolicyConfig policy;
-  policy.kind = "flat";
+  policy.kind = PolicyKind::kFlat;
   policy.dropout = 0.1;
   policy.critic_hidden = {7, 9};
   PolicyConfig back;

@@ -20,13 +20,6 @@
 namespace hairl {
 namespace {
 
-using test::demo_tensor;
-using test::fresh_dir;
-using test::read_all;
-using test::refusal;
-using test::scripted_demos;
-using test::tiny_config;
-
 TEST(Trainer, RefusesDemosOfAnotherTask) {
   const Demonstrations walker = scripted_demos("walker2d", 1, 20);
   EXPECT_THROW(Trainer(tiny_config("hairl"), walker, HAIRL_MODEL_DIR,
@@ -62,7 +55,7 @@ TEST(Trainer, LearnsThatFallingIsThePolicys) {
   for (const bool absorbing : {true, false}) {
     SCOPED_TRACE(absorbing);
     TrainerConfig config = tiny_config("hairl");
-    config.airl_reward = "logit";
+    config.airl_reward = AirlRewardForm::kLogit;
     config.absorbing = absorbing;
     config.discriminator_every = 1;
     config.discriminator_epochs = 5;
@@ -198,7 +191,7 @@ TEST(Trainer, StopsTheDiscriminatorAtItsAccuracyBound) {
     config.discriminator_every = 1;
     config.discriminator_epochs = 5;
     config.discriminator_max_accuracy = bound;
-    config.discriminator_gate = c.gate;
+    config.discriminator_gate = parse_enum<DiscriminatorGate>(c.gate, "gate");
     config.discriminator_min_epochs = min_epochs;
     config.iterations = 4;
     Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("gate" + name));
@@ -243,7 +236,7 @@ TEST(Trainer, TheDAndFGateTrainsFWhileLogPiAloneSeparates) {
     config.discriminator_every = 1;
     config.discriminator_epochs = 3;
     config.discriminator_max_accuracy = 0.95;
-    config.discriminator_gate = gate;
+    config.discriminator_gate = parse_enum<DiscriminatorGate>(gate, "gate");
     config.iterations = 3;
     Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("dandf" + gate));
     std::atomic<bool> stop{false};
@@ -275,7 +268,7 @@ TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
     int calls = 0;
     run_training(trainer, stop, [&](const TrainerProgress& p) {
       ++calls;
-      if (algorithm(algo).imitation == "bc") {
+      if (algorithm(algo).imitation == Imitation::kBc) {
         EXPECT_TRUE(std::isfinite(p.bc_loss));
         EXPECT_EQ(p.ppo.epochs_run, 0);  // no rollouts, no PPO
         EXPECT_EQ(p.env_steps, 0u);

@@ -17,12 +17,55 @@
 namespace hairl {
 namespace {
 
-using test::demo_tensor;
-using test::fresh_dir;
-using test::read_all;
-using test::refusal;
-using test::scripted_demos;
-using test::tiny_config;
+// A setting of a fixed set of values is refused by name, listing the set;
+// every name reads into its value and is written back as it was read.
+TEST(TrainerConfig, NamedSettingsReadAsTheirValues) {
+  const auto read_refusal = [](const std::string& yaml) -> std::string {
+    try {
+      read_trainer_config(Config::from_string(yaml, "t.yaml"));
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(read_refusal("e_step: guess"),
+            "t.yaml: e_step is 'guess'; expected 'viterbi' or 'posterior'");
+  EXPECT_EQ(read_refusal("demo_labels: ignore"),
+            "t.yaml: demo_labels is 'ignore'; expected 'use' or 'check'");
+  EXPECT_EQ(read_refusal("airl_reward: exp"),
+            "t.yaml: airl_reward is 'exp'; expected 'logit', 'd' or "
+            "'softplus'");
+  EXPECT_NE(read_refusal("airl_log_pi: clipped")
+                .find("airl_log_pi is 'clipped'; expected 'sampled' or "
+                      "'executed'"),
+            std::string::npos);
+  EXPECT_NE(read_refusal("discriminator_gate: g")
+                .find("discriminator_gate is 'g'; expected 'd' or 'd_and_f'"),
+            std::string::npos);
+  // A task's section is read the same way.
+  EXPECT_NE(read_refusal("hopper:\n  e_step: guess").find("e_step is 'guess'"),
+            std::string::npos);
+  const TrainerConfig c = read_trainer_config(Config::from_string(
+      "e_step: posterior\ndemo_labels: check\nairl_reward: softplus\n"
+      "airl_log_pi: executed\ndiscriminator_gate: d_and_f\n"
+      "ppo:\n  lr_schedule: constant"));
+  EXPECT_EQ(c.e_step, EStep::kPosterior);
+  EXPECT_EQ(c.demo_labels, DemoLabels::kCheck);
+  EXPECT_EQ(c.airl_reward, AirlRewardForm::kSoftplus);
+  EXPECT_EQ(c.airl_log_pi, AirlLogPi::kExecuted);
+  EXPECT_EQ(c.discriminator_gate, DiscriminatorGate::kDAndF);
+  EXPECT_EQ(c.ppo.lr_schedule, LrSchedule::kConstant);
+  const std::string yaml = trainer_config_to_yaml(c);
+  for (const char* line :
+       {"e_step: \"posterior\"", "demo_labels: \"check\"",
+        "airl_reward: \"softplus\"", "airl_log_pi: \"executed\"",
+        "discriminator_gate: \"d_and_f\"", "lr_schedule: \"constant\""}) {
+    EXPECT_NE(yaml.find(line), std::string::npos) << line << "\n" << yaml;
+  }
+  const TrainerConfig again =
+      read_trainer_config(Config::from_string(yaml, "written"));
+  EXPECT_EQ(trainer_config_to_yaml(again), yaml);
+}
 
 TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   TrainerConfig c;
@@ -30,33 +73,14 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   EXPECT_NE(refusal(c).find("hairll"), std::string::npos);
   EXPECT_NE(refusal(c).find("option_gail"), std::string::npos);
   c = TrainerConfig();
-  c.e_step = "guess";
-  EXPECT_THROW(c.validate(), std::invalid_argument);
-  c = TrainerConfig();
-  c.demo_labels = "ignore";
-  EXPECT_NE(refusal(c).find("demo_labels is 'ignore'"), std::string::npos);
-  c = TrainerConfig();
-  for (const char* form : {"d", "logit", "softplus"}) {
-    c.airl_reward = form;
-    EXPECT_NO_THROW(c.validate()) << form;
-  }
-  c.airl_reward = "exp";
-  EXPECT_NE(refusal(c).find("softplus"), std::string::npos);
-  c = TrainerConfig();
   c.airl_option_temperature = -1;
   EXPECT_NE(refusal(c).find("airl_option_temperature"), std::string::npos);
-  c = TrainerConfig();
-  c.airl_log_pi = "clipped";
-  EXPECT_NE(refusal(c).find("airl_log_pi is 'clipped'"), std::string::npos);
   c = TrainerConfig();
   c.argmax_option_envs = c.ppo.envs;  // the high level would learn nothing
   EXPECT_NE(refusal(c).find("argmax_option_envs is 8"), std::string::npos);
   c = TrainerConfig();
-  c.discriminator_gate = "g";
-  EXPECT_NE(refusal(c).find("discriminator_gate is 'g'"), std::string::npos);
-  c = TrainerConfig();
   c.algo = "hbc";  // BC has no rollouts to train the posterior on
-  c.e_step = "posterior";
+  c.e_step = EStep::kPosterior;
   EXPECT_NE(refusal(c).find("use e_step 'viterbi'"), std::string::npos);
   c = TrainerConfig();
   c.final_episodes = 0;

@@ -20,13 +20,6 @@
 namespace hairl {
 namespace {
 
-using test::demo_tensor;
-using test::fresh_dir;
-using test::read_all;
-using test::refusal;
-using test::scripted_demos;
-using test::tiny_config;
-
 // A run's metrics rows but for the wall-clock columns (seconds,
 // steps_per_second and the phase times from column 22 on).
 std::string metrics_without_times(const std::string& run) {
@@ -266,7 +259,7 @@ TEST(Trainer, ChecksTheEStepAgainstTheDemosOwnLabels) {
   config.ppo.steps = 100;
   config.bc_pretrain_epochs = 60;
   config.seed = 1;
-  config.demo_labels = "check";
+  config.demo_labels = DemoLabels::kCheck;
   Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("patrol_check"));
   double agreement = NAN;
   while (!trainer.done()) {
@@ -276,7 +269,7 @@ TEST(Trainer, ChecksTheEStepAgainstTheDemosOwnLabels) {
   // The labels were not given to it: EM found them (run seeds 1-4 pass), and
   // a figure near 0.5 would mean the E-step did not run or was scored wrongly.
   EXPECT_GT(agreement, 0.9);
-  config.demo_labels = "use";
+  config.demo_labels = DemoLabels::kUse;
   Trainer uses(config, demos, HAIRL_MODEL_DIR, fresh_dir("patrol_use"));
   EXPECT_TRUE(std::isnan(uses.iterate().option_agreement));
 }

@@ -119,3 +119,13 @@ inline std::string read_all(const std::string& path) {
 
 }  // namespace test
 }  // namespace hairl
+
+namespace hairl {
+// The trainer tests name the fixtures without their namespace.
+using test::demo_tensor;
+using test::fresh_dir;
+using test::read_all;
+using test::refusal;
+using test::scripted_demos;
+using test::tiny_config;
+}  // namespace hairl

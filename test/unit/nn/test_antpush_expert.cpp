@@ -11,18 +11,10 @@
 #include "hairl/nn/antpush_expert.h"
 #include "hairl/rl/evaluation.h"
 #include "hairl/rl/expert_training.h"
+#include "policy_fixtures.h"
 
 namespace hairl {
 namespace {
-
-PolicyConfig skill_config() {
-  PolicyConfig c;
-  c.kind = "flat";
-  c.actor_hidden = {16};
-  c.critic_hidden = {16};
-  c.log_std = "parameter";
-  return c;
-}
 
 struct Composed {
   Policy skill, expert;
@@ -31,10 +23,11 @@ struct Composed {
 Composed compose() {
   torch::manual_seed(3);
   Composed c;
-  c.skill = make_policy(kAntGoalFeatures, 8, skill_config());
+  c.skill = make_policy(kAntGoalFeatures, 8, test::small_flat_policy());
   // A skill normaliser away from the identity, so that copying it matters.
   c.skill->update_normalizer(torch::randn({64, kAntGoalFeatures}) * 2 + 1);
-  c.expert = make_policy(107, 8, antpush_expert_config(skill_config()));
+  c.expert =
+      make_policy(107, 8, antpush_expert_config(test::small_flat_policy()));
   dynamic_cast<AntPushExpertImpl&>(*c.expert).set_skill(*c.skill);
   return c;
 }
@@ -96,7 +89,7 @@ TEST(AntPushExpert, CheckpointRoundTripKeepsTheSkill) {
   save_policy(path, "antpush", *c.expert, 7);
   PolicyCheckpoint loaded = load_policy(path);
   EXPECT_EQ(loaded.task, "antpush");
-  EXPECT_EQ(loaded.policy->config().kind, "antpush_expert");
+  EXPECT_EQ(loaded.policy->config().kind, PolicyKind::kAntPushExpert);
   const torch::Tensor obs = torch::cat(
       {observation_at(0, 0), observation_at(-8, 0), observation_at(-8, 8)});
   const torch::Tensor prev = torch::full({3}, 4, torch::kLong);
@@ -126,7 +119,7 @@ TEST(AntPushExpert, CheckpointRoundTripKeepsTheSkill) {
 
 TEST(AntPushExpert, RefusesASkillOfAnotherShape) {
   const Composed c = compose();
-  const Policy ant = make_policy(27, 8, skill_config());
+  const Policy ant = make_policy(27, 8, test::small_flat_policy());
   try {
     dynamic_cast<AntPushExpertImpl&>(*c.expert).set_skill(*ant);
     FAIL();
@@ -135,13 +128,14 @@ TEST(AntPushExpert, RefusesASkillOfAnotherShape) {
               std::string::npos)
         << e.what();
   }
-  PolicyConfig wider = skill_config();
+  PolicyConfig wider = test::small_flat_policy();
   wider.actor_hidden = {32};
   const Policy other = make_policy(kAntGoalFeatures, 8, wider);
   EXPECT_THROW(dynamic_cast<AntPushExpertImpl&>(*c.expert).set_skill(*other),
                std::invalid_argument);
-  EXPECT_THROW(make_policy(27, 8, antpush_expert_config(skill_config())),
-               std::invalid_argument);
+  EXPECT_THROW(
+      make_policy(27, 8, antpush_expert_config(test::small_flat_policy())),
+      std::invalid_argument);
 }
 
 }  // namespace

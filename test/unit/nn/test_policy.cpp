@@ -264,8 +264,8 @@ TEST(Policy, ClippedLogProbIsTheTailMassAtABoundAndTheDensityInside) {
 
 TEST(Policy, FlatPolicyIsTheOneOptionCase) {
   PolicyConfig c = small_config();
-  c.kind = "flat";
-  c.log_std = "parameter";
+  c.kind = PolicyKind::kFlat;
+  c.log_std = LogStd::kParameter;
   c.log_std_init = -0.5;
   auto policy = make_policy(kObs, kAct, c);
   EXPECT_EQ(policy->num_options(), 1);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../nn/policy_fixtures.h"
 #include "../test_helpers.h"
 #include "hairl/io/checkpoint.h"
 #include "hairl/rl/expert_training.h"
@@ -16,15 +17,6 @@ namespace hairl {
 namespace {
 
 // A small flat policy, quick to train.
-PolicyConfig small_policy() {
-  PolicyConfig c;
-  c.kind = "flat";
-  c.actor_hidden = {16};
-  c.critic_hidden = {16};
-  c.log_std = "parameter";
-  return c;
-}
-
 std::vector<std::string> rows_without_time(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> rows;
@@ -50,7 +42,7 @@ TEST(ExpertTraining, AStoppedRunResumesBitForBit) {
   config.seed = 4;
   config.eval_every = 2;
   config.eval_episodes = 2;
-  config.policy = small_policy();
+  config.policy = test::small_flat_policy();
   config.ppo.envs = 2;
   config.ppo.steps = 64;
   config.ppo.minibatch = 32;
@@ -97,7 +89,7 @@ TEST(ExpertTraining, AStoppedRunResumesBitForBit) {
   config.threads.count = 2;
   EXPECT_NO_THROW(train_expert(config, HAIRL_MODEL_DIR, stopped, nullptr));
   // The composed expert's kind is not trained.
-  config.policy.kind = "antpush_expert";
+  config.policy.kind = PolicyKind::kAntPushExpert;
   EXPECT_THROW(train_expert(config, HAIRL_MODEL_DIR, stopped, nullptr),
                std::invalid_argument);
 }

@@ -135,7 +135,7 @@ TEST(Collector, ArgmaxOptionEnvsTakeTheArgmaxAndTheHighLevelSkipsThem) {
 }
 
 // Trains on the point task; returns the deterministic evaluation return.
-double train_point(const std::string& kind, uint64_t seed, int iterations,
+double train_point(PolicyKind kind, uint64_t seed, int iterations,
                    double* before = nullptr) {
   auto f = test::point_reach();
   torch::manual_seed(seed);
@@ -145,7 +145,7 @@ double train_point(const std::string& kind, uint64_t seed, int iterations,
   config.embedding = 8;
   config.actor_hidden = {32, 32};
   config.critic_hidden = {32, 32};
-  config.log_std = "parameter";
+  config.log_std = LogStd::kParameter;
   Policy policy = make_policy(2, 1, config);
   PpoConfig ppo_config;
   ppo_config.envs = 4;
@@ -174,7 +174,7 @@ double train_point(const std::string& kind, uint64_t seed, int iterations,
 TEST(Ppo, FlatPolicyLearnsToReachTheGoal) {
   for (uint64_t seed : {1, 2}) {
     double before = 0;
-    const double after = train_point("flat", seed, 30, &before);
+    const double after = train_point(PolicyKind::kFlat, seed, 30, &before);
     EXPECT_GT(after, -15.0)
         << "seed " << seed << " (untrained " << before << ")";
     EXPECT_GT(after, before + 5.0) << "seed " << seed;
@@ -183,13 +183,14 @@ TEST(Ppo, FlatPolicyLearnsToReachTheGoal) {
 
 TEST(Ppo, TwoLevelPolicyLearnsToReachTheGoal) {
   double before = 0;
-  const double after = train_point("option", 3, 30, &before);
+  const double after = train_point(PolicyKind::kOption, 3, 30, &before);
   EXPECT_GT(after, -15.0) << "untrained " << before;
   EXPECT_GT(after, before + 5.0);
 }
 
 TEST(Ppo, OneSeedFixesTheRun) {
-  EXPECT_EQ(train_point("option", 7, 3), train_point("option", 7, 3));
+  EXPECT_EQ(train_point(PolicyKind::kOption, 7, 3),
+            train_point(PolicyKind::kOption, 7, 3));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -34,6 +35,24 @@ TEST(Tools, TrainProgressMsgIsTheRecordsDefinition) {
       test::run_command("python3 " HAIRL_MODEL_DIR
                         "/../scripts/train_progress_msg.py --check 2>&1");
   EXPECT_EQ(check.status, 0) << check.output;
+}
+
+// bench/same_results.sh's short form: every algo for 10 iterations (each
+// phase runs: E-step, discriminator, posterior, PPO, evaluation,
+// checkpoint) and 5 iterations of expert training give the metrics rows and
+// checkpoints recorded in test/data/same_results_short, bit for bit. A
+// change meant to change results records them anew (the script's record
+// mode, with these settings) and says why in its commit.
+TEST(Tools, EveryAlgoGivesItsRecordedResults) {
+  // The repository itself, not the workspace's view of it (whose scripts
+  // would look for the workspace inside it).
+  const std::string repo =
+      std::filesystem::canonical(HAIRL_MODEL_DIR).parent_path().string();
+  const test::CommandResult compare =
+      test::run_command("ITERATIONS=10 EXPERT_STEPS=20480 bash " + repo +
+                        "/bench/same_results.sh compare " + repo +
+                        "/test/data/same_results_short 2>&1");
+  EXPECT_EQ(compare.status, 0) << compare.output;
 }
 
 // A recorded bag films from its joint_states; one without the robot's free

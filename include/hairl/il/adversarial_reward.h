@@ -1,0 +1,124 @@
+// The imitation reward of the adversarial algos: a discriminator on
+// (S, Z_prev, Z, A) trained on the demos against the policy's rollouts, and
+// the policy's per-step reward from it. AIRL and GAIL differ in two small
+// places (as in HumanCompatibleAI/imitation): what D's logit takes from the
+// network's output f (AIRL: D = exp f / (exp f + pi), so the logit is
+// f - log pi; GAIL: f itself), and the reward of a logit.
+#pragma once
+
+#include <torch/types.h>
+
+#include <memory>
+#include <vector>
+
+#include "hairl/il/progress.h"
+#include "hairl/il/trainer_config.h"
+#include "hairl/nn/discriminator.h"
+#include "hairl/nn/policy.h"
+#include "hairl/rl/rollout.h"
+
+namespace torch::optim {
+class Adam;
+}  // namespace torch::optim
+
+namespace hairl {
+
+class ControlLimits;
+struct DemoBatch;
+
+class AdversarialReward {
+ public:
+  // The family `imitation` names (AIRL or GAIL) for `config`'s settings,
+  // rewarding `policy`'s rollouts on a model of `limits`. A flat policy's
+  // discriminator sees no options.
+  static std::unique_ptr<AdversarialReward> make(Imitation imitation,
+                                                 const TrainerConfig& config,
+                                                 Policy policy,
+                                                 const ControlLimits& limits);
+  virtual ~AdversarialReward();
+
+  // One discriminator update: `demos` (observations normalised as
+  // `demo_normalized`, options `labels`) against `rollout`, in minibatches
+  // drawn from `generator`. Fills the discriminator's columns of `p`.
+  void train(const Rollout& rollout, const DemoBatch& demos,
+             const torch::Tensor& demo_normalized, const torch::Tensor& labels,
+             at::Generator& generator, TrainerProgress& p);
+  // The policy's reward for each rollout step, (T*B).
+  torch::Tensor rewards(const Rollout& rollout);
+  // The learned reward of the absorbing state (TrainerConfig::absorbing).
+  double absorbing_reward() const;
+
+  std::vector<torch::Tensor> parameters() const;
+  // The discriminator and its optimiser, for a run's state.
+  void save(torch::serialize::OutputArchive& archive) const;
+  void load(torch::serialize::InputArchive& archive);
+
+ protected:
+  AdversarialReward(const TrainerConfig& config, Policy policy,
+                    const ControlLimits& limits);
+  // What D's logit takes from f for the demos' samples and for the
+  // rollout's (`executed`: its actions clipped); undefined for none.
+  virtual torch::Tensor demo_policy_term(
+      const torch::Tensor& normalized, const torch::Tensor& prev,
+      const torch::Tensor& labels, const torch::Tensor& actions) const = 0;
+  virtual torch::Tensor rollout_policy_term(
+      const Rollout& rollout, const torch::Tensor& executed) const = 0;
+  // The policy's reward for D's logit.
+  virtual torch::Tensor reward_of(const torch::Tensor& logit) const = 0;
+
+  const TrainerConfig config_;
+  Policy policy_;
+  const ControlLimits& limits_;
+
+ private:
+  Discriminator discriminator_{nullptr};
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+};
+
+// AIRL's: the logit f - (tau_H log pi_H + tau log pi_L), its reward the
+// logit, sigmoid(logit) or softplus(logit) (airl_reward).
+class AirlReward : public AdversarialReward {
+ public:
+  AirlReward(const TrainerConfig& config, Policy policy,
+             const ControlLimits& limits)
+      : AdversarialReward(config, std::move(policy), limits) {}
+
+ private:
+  torch::Tensor demo_policy_term(const torch::Tensor& normalized,
+                                 const torch::Tensor& prev,
+                                 const torch::Tensor& labels,
+                                 const torch::Tensor& actions) const override;
+  torch::Tensor rollout_policy_term(
+      const Rollout& rollout, const torch::Tensor& executed) const override;
+  torch::Tensor reward_of(const torch::Tensor& logit) const override;
+  // tau_H log pi_H + tau log pi_L for samples whose log pi_L of the sampled
+  // action is `log_prob_low`; with airl_log_pi "executed", log pi_L is that
+  // of the `executed` action under the policy's Gaussian instead.
+  torch::Tensor log_pi_term(const torch::Tensor& log_prob_high,
+                            const torch::Tensor& log_prob_low,
+                            const torch::Tensor& normalized,
+                            const torch::Tensor& options,
+                            const torch::Tensor& executed) const;
+};
+
+// GAIL's: the logit f, its reward -log(1 - D).
+class GailReward : public AdversarialReward {
+ public:
+  GailReward(const TrainerConfig& config, Policy policy,
+             const ControlLimits& limits)
+      : AdversarialReward(config, std::move(policy), limits) {}
+
+ private:
+  torch::Tensor demo_policy_term(const torch::Tensor&, const torch::Tensor&,
+                                 const torch::Tensor&,
+                                 const torch::Tensor&) const override {
+    return {};
+  }
+  torch::Tensor rollout_policy_term(const Rollout&,
+                                    const torch::Tensor&) const override {
+    return {};
+  }
+  torch::Tensor reward_of(const torch::Tensor& logit) const override;
+};
+
+}  // namespace hairl

@@ -1,0 +1,281 @@
+#include "hairl/il/adversarial_reward.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hairl/il/demo_batch.h"
+#include "hairl/nn/optimizer_state.h"
+#include "hairl/rl/collector.h"
+#include "hairl/rl/segments.h"
+
+namespace hairl {
+
+namespace {
+// D's logit for f and the policy's term (none: f itself).
+torch::Tensor logit_of(const torch::Tensor& f, const torch::Tensor& term) {
+  return term.defined() ? f - term : f;
+}
+}  // namespace
+
+std::unique_ptr<AdversarialReward> AdversarialReward::make(
+    Imitation imitation, const TrainerConfig& config, Policy policy,
+    const ControlLimits& limits) {
+  switch (imitation) {
+    case Imitation::kAirl:
+      return std::make_unique<AirlReward>(config, std::move(policy), limits);
+    case Imitation::kGail:
+      return std::make_unique<GailReward>(config, std::move(policy), limits);
+    case Imitation::kBc:
+      break;
+  }
+  throw std::logic_error("behaviour cloning has no adversarial reward");
+}
+
+AdversarialReward::AdversarialReward(const TrainerConfig& config, Policy policy,
+                                     const ControlLimits& limits)
+    : config_(config), policy_(std::move(policy)), limits_(limits) {
+  // A flat policy's discriminator sees no options.
+  discriminator_ = Discriminator(
+      policy_->observation_size(), policy_->action_size(),
+      config.policy.kind == PolicyKind::kFlat ? 0 : policy_->num_options(),
+      config.discriminator);
+  discriminator_->eval();
+  optimizer_ = std::make_unique<torch::optim::Adam>(
+      discriminator_->parameters(),
+      torch::optim::AdamOptions(config.discriminator_lr)
+          .weight_decay(config.discriminator_weight_decay));
+}
+
+AdversarialReward::~AdversarialReward() = default;
+
+void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
+                              const torch::Tensor& demo_normalized,
+                              const torch::Tensor& labels,
+                              at::Generator& generator, TrainerProgress& p) {
+  const torch::Tensor demo_prev =
+      previous_options(labels, demos.segments, policy_->initial_option());
+  // The discriminator sees the executed actions.
+  const torch::Tensor policy_actions = limits_.clip(rollout.actions);
+  const torch::Tensor& demo_actions = demos.actions;
+  torch::Tensor demo_term, policy_term;
+  {
+    torch::NoGradGuard no_grad;
+    demo_term =
+        demo_policy_term(demo_normalized, demo_prev, labels, demo_actions);
+    policy_term = rollout_policy_term(rollout, policy_actions);
+  }
+  const auto rows_of = [](const torch::Tensor& term, const torch::Tensor& i) {
+    return term.defined() ? term.index_select(0, i) : term;
+  };
+  const int64_t policy_rows = rollout.observations.size(0);
+  const int64_t demo_rows = demo_normalized.size(0);
+  // Absorbing states weigh as often as terminations occur per step.
+  const double policy_absorbing =
+      rollout.terminated.sum().item<double>() / policy_rows;
+  const double demo_absorbing =
+      static_cast<double>(demos.terminations) / demo_rows;
+  // The shares of this update's samples, expert and policy, that D tells
+  // apart, and f's own best-threshold accuracy (what f adds to log pi).
+  struct Accuracy {
+    double expert = NAN, policy = NAN, f = NAN;
+  };
+  const auto accuracy = [&] {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor expert_f = discriminator_->forward(
+        demo_normalized, demo_prev, labels, demo_actions);
+    const torch::Tensor policy_f =
+        discriminator_->forward(rollout.observations, rollout.prev_options,
+                                rollout.options, policy_actions);
+    const torch::Tensor expert_logit = logit_of(expert_f, demo_term);
+    const torch::Tensor policy_logit = logit_of(policy_f, policy_term);
+    return Accuracy{(expert_logit > 0).to(torch::kDouble).mean().item<double>(),
+                    (policy_logit < 0).to(torch::kDouble).mean().item<double>(),
+                    best_threshold_accuracy(expert_f, policy_f)};
+  };
+  const auto gate_value = [&](const Accuracy& a) {
+    const double d = (a.expert + a.policy) / 2;
+    return config_.discriminator_gate == DiscriminatorGate::kDAndF
+               ? std::min(d, a.f)
+               : d;
+  };
+  // Gated, the accuracy is measured before each epoch; the last measure is
+  // the update's result.
+  const bool gated = config_.discriminator_max_accuracy < 1;
+  Accuracy shares;
+  if (gated) shares = accuracy();
+  const int64_t batch = config_.discriminator_minibatch;
+  discriminator_->train();
+  double loss_sum = 0;
+  int batches = 0;
+  for (int epoch = 0; epoch < config_.discriminator_epochs; ++epoch) {
+    if (gated && epoch >= config_.discriminator_min_epochs &&
+        gate_value(shares) >= config_.discriminator_max_accuracy) {
+      break;
+    }
+    loss_sum = 0;  // the last epoch's mean is reported
+    batches = 0;
+    const torch::Tensor policy_order =
+        torch::randperm(policy_rows, generator, torch::kLong);
+    torch::Tensor demo_order =
+        torch::randperm(demo_rows, generator, torch::kLong);
+    int64_t demo_next = 0;
+    for (int64_t start = 0; start < policy_rows; start += batch) {
+      const int64_t size = std::min(batch, policy_rows - start);
+      const torch::Tensor pi = policy_order.narrow(0, start, size);
+      // Expert rows cycle through their own shuffled order.
+      std::vector<torch::Tensor> parts;
+      for (int64_t need = size; need > 0;) {
+        if (demo_next == demo_rows) {
+          demo_order = torch::randperm(demo_rows, generator, torch::kLong);
+          demo_next = 0;
+        }
+        const int64_t take = std::min(need, demo_rows - demo_next);
+        parts.push_back(demo_order.narrow(0, demo_next, take));
+        demo_next += take;
+        need -= take;
+      }
+      const torch::Tensor ei = torch::cat(parts);
+      torch::Tensor expert_obs = demo_normalized.index_select(0, ei);
+      torch::Tensor expert_act = demo_actions.index_select(0, ei);
+      const bool penalise = config_.gradient_penalty > 0;
+      if (penalise) {
+        expert_obs.requires_grad_(true);
+        expert_act.requires_grad_(true);
+      }
+      const torch::Tensor expert_f =
+          discriminator_->forward(expert_obs, demo_prev.index_select(0, ei),
+                                  labels.index_select(0, ei), expert_act);
+      const torch::Tensor policy_f =
+          discriminator_->forward(rollout.observations.index_select(0, pi),
+                                  rollout.prev_options.index_select(0, pi),
+                                  rollout.options.index_select(0, pi),
+                                  policy_actions.index_select(0, pi));
+      const torch::Tensor expert_logit =
+          logit_of(expert_f, rows_of(demo_term, ei));
+      const torch::Tensor policy_logit =
+          logit_of(policy_f, rows_of(policy_term, pi));
+      torch::Tensor loss =
+          -log_d(expert_logit).mean() - log_one_minus_d(policy_logit).mean();
+      if (config_.absorbing) {
+        const torch::Tensor f = discriminator_->absorbing();
+        loss = loss - demo_absorbing * log_d(f) -
+               policy_absorbing * log_one_minus_d(f);
+      }
+      if (penalise) {
+        // Zero-centred penalty on the expert samples' input gradient.
+        const auto grads = torch::autograd::grad(
+            {expert_f.sum()}, {expert_obs, expert_act}, {}, true, true);
+        loss = loss +
+               config_.gradient_penalty *
+                   (grads[0].pow(2).sum(-1) + grads[1].pow(2).sum(-1)).mean();
+      }
+      optimizer_->zero_grad();
+      loss.backward();
+      optimizer_->step();
+      loss_sum += loss.item<double>();
+      ++batches;
+    }
+    if (gated) shares = accuracy();
+  }
+  discriminator_->eval();
+  if (!gated) shares = accuracy();
+  p.discriminator_loss = batches > 0 ? loss_sum / batches : NAN;
+  p.expert_accuracy = shares.expert;
+  p.policy_accuracy = shares.policy;
+  p.f_accuracy = shares.f;
+}
+
+torch::Tensor AdversarialReward::rewards(const Rollout& rollout) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor executed = limits_.clip(rollout.actions);
+  const torch::Tensor f = discriminator_->forward(
+      rollout.observations, rollout.prev_options, rollout.options, executed);
+  torch::Tensor rewards =
+      reward_of(logit_of(f, rollout_policy_term(rollout, executed)));
+  if (config_.absorbing) {
+    // A terminal step's value: the absorbing state's reward forever after.
+    const double gamma = config_.ppo.gamma;
+    rewards = rewards + rollout.terminated.to(torch::kFloat) *
+                            (gamma / (1 - gamma)) *
+                            reward_of(discriminator_->absorbing());
+  }
+  return rewards;
+}
+
+double AdversarialReward::absorbing_reward() const {
+  torch::NoGradGuard no_grad;
+  return reward_of(discriminator_->absorbing()).item<double>();
+}
+
+std::vector<torch::Tensor> AdversarialReward::parameters() const {
+  return discriminator_->parameters();
+}
+
+void AdversarialReward::save(torch::serialize::OutputArchive& archive) const {
+  torch::serialize::OutputArchive module;
+  discriminator_->save(module);
+  archive.write("discriminator", module);
+  save_optimizer(archive, "discriminator_optimizer", *optimizer_);
+}
+
+void AdversarialReward::load(torch::serialize::InputArchive& archive) {
+  torch::serialize::InputArchive module;
+  archive.read("discriminator", module);
+  discriminator_->load(module);
+  load_optimizer(archive, "discriminator_optimizer", *optimizer_);
+  discriminator_->eval();
+}
+
+torch::Tensor AirlReward::demo_policy_term(const torch::Tensor& normalized,
+                                           const torch::Tensor& prev,
+                                           const torch::Tensor& labels,
+                                           const torch::Tensor& actions) const {
+  const PolicyEvaluation ev =
+      hairl::evaluate(*policy_, normalized, prev, labels, actions);
+  return log_pi_term(ev.log_prob_high, ev.log_prob_low, normalized, labels,
+                     actions);
+}
+
+torch::Tensor AirlReward::rollout_policy_term(
+    const Rollout& rollout, const torch::Tensor& executed) const {
+  return log_pi_term(rollout.log_prob_high, rollout.log_prob_low,
+                     rollout.observations, rollout.options, executed);
+}
+
+torch::Tensor AirlReward::log_pi_term(const torch::Tensor& log_prob_high,
+                                      const torch::Tensor& log_prob_low,
+                                      const torch::Tensor& normalized,
+                                      const torch::Tensor& options,
+                                      const torch::Tensor& executed) const {
+  torch::Tensor low = log_prob_low;
+  if (config_.airl_log_pi == AirlLogPi::kExecuted) {
+    torch::NoGradGuard no_grad;
+    const EvalMode eval_mode(*policy_);
+    low = clipped_gaussian_log_prob(
+        policy_->action_distribution(normalized, options), executed,
+        limits_.low(), limits_.high());
+  }
+  return config_.airl_option_temperature * log_prob_high +
+         config_.airl_temperature * low;
+}
+
+torch::Tensor AirlReward::reward_of(const torch::Tensor& logit) const {
+  switch (config_.airl_reward) {
+    case AirlRewardForm::kLogit:
+      return logit;
+    case AirlRewardForm::kSoftplus:
+      // -log(1 - D) = softplus(logit): positive like D, unbounded above.
+      return torch::softplus(logit);
+    case AirlRewardForm::kD:
+      break;
+  }
+  return torch::sigmoid(logit);
+}
+
+torch::Tensor GailReward::reward_of(const torch::Tensor& logit) const {
+  return -log_one_minus_d(logit);  // -log(1 - D)
+}
+
+}  // namespace hairl

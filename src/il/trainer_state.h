@@ -1,0 +1,85 @@
+// The trainer's parts (private to src/il): built from the configuration by
+// trainer.cpp, saved and restored by trainer_state.cpp.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <memory>
+#include <string>
+
+#include "hairl/il/adversarial_reward.h"
+#include "hairl/il/behaviour_cloning.h"
+#include "hairl/il/demo_batch.h"
+#include "hairl/il/trainer.h"
+#include "hairl/io/metrics.h"
+#include "hairl/nn/posterior.h"
+#include "hairl/rl/collector.h"
+#include "hairl/rl/ppo_run.h"
+
+namespace hairl {
+
+// state.pt's kind and format version (io/checked_file.h).
+constexpr const char* kTrainerStateKind = "trainer";
+constexpr uint32_t kTrainerStateVersion = 1;
+
+// How the demos get their options in one round: the E-step's two ways, and
+// the nearest option mean of the first rounds of hard EM (il/estep.h).
+enum class DemoLabeling { kNearestMean, kViterbi, kPosterior };
+
+struct Trainer::State {
+  TrainerConfig config;
+  Algorithm algo;
+  RunFiles files{""};
+  std::string model_dir;
+  std::unique_ptr<PpoRun> run;
+  std::unique_ptr<ControlLimits> limits;  // the control range
+  // The adversarial algos' reward; null for behaviour cloning.
+  std::unique_ptr<AdversarialReward> reward;
+  // bc and hbc, and the adversarial algos' interleaved cloning.
+  std::unique_ptr<BehaviourCloning> cloning;
+  Posterior posterior{nullptr};
+  std::unique_ptr<torch::optim::Adam> posterior_optimizer;
+  // Every draw of the run after build() (rollouts, shuffles, the posterior
+  // E-step): a generator of its own, so that other users of LibTorch's
+  // default one in the process (trainer_node's ~evaluate building a policy)
+  // leave the run unchanged. build() starts it where the default generator,
+  // seeded by the run's seed, stands after the networks' initialisation.
+  at::Generator generator;
+  std::unique_ptr<PeriodicEvaluation> evaluation;
+  std::unique_ptr<CsvLog> log;
+  DemoBatch demos;  // the training demos
+
+  int iteration = 0;
+  uint64_t env_steps = 0;
+  double seconds = 0;  // over every session of the run
+
+  Policy& policy() { return run->policy; }
+  const Policy& policy() const { return run->policy; }
+  int options() const { return run->policy->num_options(); }
+  bool trains_posterior() const {
+    return algo.hierarchical &&
+           (algo.directed_info || config.e_step == EStep::kPosterior);
+  }
+
+  // Everything but the demos and the step counters, from the configuration.
+  void build();
+  torch::Tensor demo_options(const torch::Tensor& normalized,
+                             DemoLabeling labeling, TrainerProgress& p);
+  // `epochs` of behaviour cloning by `cloning` on the demos labelled by
+  // `labeling` (see BehaviourCloning::fit).
+  void clone_demos(BehaviourCloning& cloning, int epochs, DemoLabeling labeling,
+                   bool fit_std, TrainerProgress& p);
+  // The posterior's bonus log P(Z | ...) of the rollout's options, then its
+  // update on them.
+  torch::Tensor train_posterior(const Rollout& rollout, TrainerProgress& p);
+
+  // trainer_state.cpp:
+  void save_state() const;
+  void load_state(torch::serialize::InputArchive& archive);
+  // Throws std::runtime_error naming the network an update left with a
+  // non-finite parameter, before anything of it is saved: state.pt keeps
+  // the last good checkpoint.
+  void check_finite() const;
+};
+
+}  // namespace hairl
