@@ -5,6 +5,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
+#include <regex>
+#include <set>
 #include <string>
 
 #include "../../command.h"
@@ -13,18 +17,49 @@
 namespace hairl {
 namespace {
 
-TEST(Tools, EveryCommandTheReadmeNamesIsOnPath) {
+// Every command line of the README that starts with one of the package's
+// tools (in backticks or an indented block): the tool runs by its bare name
+// (without arguments it prints its usage and exits with 2; a shell that
+// cannot find it exits with 127), and every flag the README gives it is one
+// its usage names.
+TEST(Tools, EveryCommandTheReadmeWritesRunsAsWritten) {
+  std::ifstream in(std::filesystem::canonical(HAIRL_MODEL_DIR).parent_path() /
+                   "README.md");
+  ASSERT_TRUE(in.good());
+  const std::string readme{std::istreambuf_iterator<char>(in),
+                           std::istreambuf_iterator<char>()};
+  const std::regex command(
+      R"((?:`|\n    \$? ?)((?:hairl_[a-z_]+|train_expert|compose_antpush_expert)(?=[ `\n])[^`\n]*))");
+  const std::regex flag(R"(--[a-z][a-z-]*)");
+  std::map<std::string, std::set<std::string>> flags;  // by tool
+  for (auto m = std::sregex_iterator(readme.begin(), readme.end(), command);
+       m != std::sregex_iterator(); ++m) {
+    const std::string line = (*m)[1];
+    const std::string tool = line.substr(0, line.find(' '));
+    std::set<std::string>& used = flags[tool];
+    for (auto f = std::sregex_iterator(line.begin(), line.end(), flag);
+         f != std::sregex_iterator(); ++f) {
+      used.insert(f->str());
+    }
+  }
+  // The tools a user is shown: a README that stopped naming one fails here.
   for (const char* tool : {"hairl_train", "hairl_evaluate", "train_expert",
                            "compose_antpush_expert", "hairl_import",
                            "hairl_demos", "hairl_render"}) {
+    EXPECT_EQ(flags.count(tool), 1u) << tool;
+  }
+  for (const auto& [tool, used] : flags) {
     SCOPED_TRACE(tool);
-    // Without arguments each prints its usage and exits with 2; a shell
-    // that cannot find it exits with 127.
-    const test::CommandResult run =
-        test::run_command(std::string(tool) + " 2>&1");
+    const test::CommandResult run = test::run_command(tool + " 2>&1");
     EXPECT_TRUE(WIFEXITED(run.status)) << run.output;
     EXPECT_EQ(WEXITSTATUS(run.status), 2) << run.output;
     EXPECT_NE(run.output.find("usage"), std::string::npos) << run.output;
+    for (const std::string& f : used) {
+      EXPECT_NE(run.output.find(f), std::string::npos)
+          << "the README gives " << tool << " " << f
+          << ", which its usage does not name:\n"
+          << run.output;
+    }
   }
 }
 
