@@ -453,8 +453,19 @@ TEST_F(SimTimeLockstep, ABadActionRightAfterStartIsLogged) {
   ASSERT_TRUE(wait_for([&] {
     return pub.getNumSubscribers() > 0 && rosout.getNumPublishers() > 0;
   }));
-  pub.publish(action_of({0.1, 0.2}));
-  EXPECT_TRUE(wait_for([&] { return warned.load(); }, 10.0));
+  // /rosout counts the test's own publisher too, so sim_node's link may come
+  // up after the first refusal: refuse again until one warning arrives (a
+  // throttle in ROS time would swallow every one of them).
+  ros::WallTime last_sent;
+  EXPECT_TRUE(wait_for(
+      [&] {
+        if ((ros::WallTime::now() - last_sent).toSec() > 0.3) {
+          pub.publish(action_of({0.1, 0.2}));
+          last_sent = ros::WallTime::now();
+        }
+        return warned.load();
+      },
+      10.0));
 }
 
 }  // namespace
