@@ -90,6 +90,7 @@ add_library(hairl_learning
   src/nn/posterior.cpp
   src/nn/threads.cpp
   src/rl/collector.cpp
+  src/rl/control_limits.cpp
   src/rl/evaluation.cpp
   src/rl/expert_training.cpp
   src/rl/gae.cpp
@@ -97,6 +98,7 @@ add_library(hairl_learning
   src/rl/ppo.cpp
   src/rl/ppo_run.cpp
   src/rl/reward_scaler.cpp
+  src/rl/rollout_slice.cpp
   src/rl/segments.cpp)
 target_link_libraries(hairl_learning PUBLIC hairl_core ${TORCH_LIBRARIES}
   PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})

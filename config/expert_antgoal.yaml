@@ -5,7 +5,7 @@ seed: 0                   # fixes the whole run
 total_steps: 10000000     # environment steps
 eval_every: 20            # iterations between deterministic evaluations (and state.pt)
 eval_episodes: 10         # episodes per evaluation (and in the final report)
-threads: auto             # threads stepping the environments: auto (every core) or N; results do not depend on it (updates stay on one thread: nn/threads.h)
+threads: auto             # threads rolling out the environment slices (ppo.slice_envs): auto (every core) or N; results do not depend on it (updates stay on one thread: nn/threads.h)
 
 policy:
   kind: flat              # one MLP Gaussian policy and a value critic
@@ -19,6 +19,7 @@ policy:
 
 ppo:
   envs: 16                # 16 x 256 = 4096 steps per iteration
+  slice_envs: 4           # environments per rollout slice: its own thread and random stream; results depend on it, not on threads (envs / slice_envs: the most threads a rollout uses)
   steps: 256
   epochs: 10
   minibatch: 256

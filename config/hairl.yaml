@@ -149,7 +149,7 @@ eval_every: 5             # iterations between evaluations (reference 5)
 eval_episodes: 8          # deterministic episodes per evaluation (reference 8)
 final_episodes: 20        # deterministic episodes of the final evaluation (result.yaml); more than 8 for a steadier figure
 checkpoint_every: 10      # iterations between resumable checkpoints
-threads: auto             # threads stepping the environments: auto (every core) or N; results do not depend on it (updates stay on one thread: nn/threads.h)
+threads: auto             # threads rolling out the environment slices (ppo.slice_envs): auto (every core) or N; results do not depend on it (updates stay on one thread: nn/threads.h)
 
 policy:                   # the SA hierarchical policy (nn/option_policy.h)
   options: 4              # N
@@ -168,6 +168,7 @@ policy:                   # the SA hierarchical policy (nn/option_policy.h)
 
 ppo:
   envs: 8                 # 8 x 512 = 4096 steps per iteration (reference 4096)
+  slice_envs: 4           # environments per rollout slice: its own thread and random stream; results depend on it, not on threads (envs / slice_envs: the most threads a rollout uses)
   steps: 512
   epochs: 10              # reference 10
   minibatch: 256          # reference 256

@@ -373,7 +373,7 @@ TrainerProgress Trainer::iterate() {
     auto phase = Clock::now();
     const Rollout rollout = s.run->collector->collect(
         *policy, ppo.steps, ppo.normalize_observations, ppo.clip_actions,
-        s.config.argmax_option_envs, s.generator);
+        s.config.argmax_option_envs);
     p.time_rollout = since(phase);
     s.env_steps += static_cast<uint64_t>(rollout.steps) * rollout.envs;
     if (!rollout.episode_returns.empty()) {

@@ -20,7 +20,7 @@ namespace hairl {
 
 // state.pt's kind and format version (io/checked_file.h).
 constexpr const char* kTrainerStateKind = "trainer";
-constexpr uint32_t kTrainerStateVersion = 1;
+constexpr uint32_t kTrainerStateVersion = 2;
 
 // How the demos get their options in one round: the E-step's two ways, and
 // the nearest option mean of the first rounds of hard EM (il/estep.h).

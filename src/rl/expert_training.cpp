@@ -22,11 +22,11 @@ namespace hairl {
 
 namespace {
 constexpr const char* kStateKind = "expert";
-constexpr uint32_t kStateVersion = 1;
+constexpr uint32_t kStateVersion = 2;
 
 // What a stopped run needs to go on bit for bit (written after every
-// evaluation, atomically): counters, LibTorch's generator (the rollouts and
-// minibatches draw from it) and the PPO run.
+// evaluation, atomically): counters, LibTorch's generator (the minibatches
+// draw from it) and the PPO run (the rollout slices' streams with it).
 struct ExpertState {
   int iteration = 0;
   uint64_t env_steps = 0;

@@ -14,6 +14,7 @@ void PpoConfig::validate() const {
     if (!ok) throw std::invalid_argument("ppo config: " + message);
   };
   require(envs >= 1 && steps >= 1, "envs and steps must be positive");
+  require(slice_envs >= 1, "slice_envs must be positive");
   require(epochs >= 1 && minibatch >= 1,
           "epochs and minibatch must be positive");
   require(gamma > 0 && gamma <= 1, "gamma must be in (0, 1]");

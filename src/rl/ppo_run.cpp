@@ -19,7 +19,7 @@ PpoRun::PpoRun(const std::string& task_name, const std::string& model_dir,
   task = make_task(task_name);
   model = load_model(model_dir + "/" + task->model_file());
   collector = std::make_unique<Collector>(
-      model, task, ppo_config.envs,
+      model, task, ppo_config.envs, ppo_config.slice_envs,
       derive_seed(seed, seed_stream::kEnvironments), threads);
   policy = make_policy(collector->observation_size(), collector->action_size(),
                        policy_config);

@@ -7,7 +7,7 @@
 namespace hairl {
 
 EnvBatch::EnvBatch(ModelPtr model, std::shared_ptr<const Task> task, int count,
-                   uint64_t seed, int threads)
+                   uint64_t seed, int threads, int first_index)
     : pool_(std::max(1, std::min(threads, count))) {
   if (count < 1) {
     throw std::invalid_argument(
@@ -16,7 +16,8 @@ EnvBatch::EnvBatch(ModelPtr model, std::shared_ptr<const Task> task, int count,
         std::to_string(count));
   }
   for (int i = 0; i < count; ++i) {
-    envs_.push_back(std::make_unique<Env>(model, task, derive_seed(seed, i)));
+    envs_.push_back(
+        std::make_unique<Env>(model, task, derive_seed(seed, first_index + i)));
   }
   observations_.setZero(count, observation_size());
   last_.rewards.setZero(count);

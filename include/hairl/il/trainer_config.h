@@ -120,8 +120,8 @@ struct TrainerConfig {
   // Deterministic episodes of the final evaluation (result.yaml).
   int final_episodes = 20;
   int checkpoint_every = 10;
-  // Threads stepping the environments (the updates stay on one: see
-  // nn/threads.h); results do not depend on it.
+  // Threads rolling out the environment slices (ppo.slice_envs; the updates
+  // stay on one: see nn/threads.h); results do not depend on it.
   ThreadCount threads;  // auto: every core
   PolicyConfig policy;
   PpoConfig ppo;

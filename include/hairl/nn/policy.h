@@ -135,12 +135,14 @@ class PolicyImpl : public torch::nn::Module {
 using Policy = std::shared_ptr<PolicyImpl>;
 
 // Dropout off for a scope outside gradient steps; the module's training
-// flag comes back as it was when the scope ends (also on an exception).
+// flag comes back as it was when the scope ends (also on an exception). A
+// module already in eval mode is not written to, so threads sharing it for
+// inference (the rollout slices) can each hold one.
 class EvalMode {
  public:
   explicit EvalMode(torch::nn::Module& module)
       : module_(module), was_training_(module.is_training()) {
-    module_.eval();
+    if (was_training_) module_.eval();
   }
   ~EvalMode() {
     if (was_training_) module_.train();

@@ -1,13 +1,17 @@
-// On-policy rollouts of a policy on a batch of environments, with batched
-// inference: the experience PPO learns from.
+// On-policy rollouts of a policy on a batch of environments: the experience
+// PPO learns from. The batch is cut into fixed slices (RolloutSlice) that a
+// pool of threads rolls out side by side, each with batched inference over
+// its environments.
 #pragma once
 
 #include <memory>
 #include <vector>
 
+#include "hairl/core/thread_pool.h"
 #include "hairl/nn/policy.h"
+#include "hairl/rl/control_limits.h"
 #include "hairl/rl/rollout.h"
-#include "hairl/sim/env_batch.h"
+#include "hairl/rl/rollout_slice.h"
 
 namespace torch::serialize {
 class InputArchive;
@@ -16,54 +20,43 @@ class OutputArchive;
 
 namespace hairl {
 
-// Actions clipped to a model's control range, as the simulator executes
-// them (the rollouts, and what the discriminator is shown).
-class ControlLimits {
- public:
-  explicit ControlLimits(const mjModel& model);
-  torch::Tensor clip(const torch::Tensor& actions) const;
-  const torch::Tensor& low() const { return low_; }
-  const torch::Tensor& high() const { return high_; }
-
- private:
-  torch::Tensor low_, high_;  // float, +-infinity where unlimited
-};
-
 class Collector {
  public:
-  // `threads` step the environments (EnvBatch); results do not depend on it.
+  // `envs` environments in slices of `slice_envs` (the last one may be
+  // smaller), rolled out by `threads` threads. Results depend on the
+  // slicing, never on the thread count. Throws std::invalid_argument for
+  // fewer than one environment or environment per slice.
   Collector(ModelPtr model, std::shared_ptr<const Task> task, int envs,
-            uint64_t seed, int threads = 1);
+            int slice_envs, uint64_t seed, int threads = 1);
 
-  // Runs `steps` steps in every environment, sampling from `policy`. With
-  // `update_normalizer` the policy's observation statistics absorb each
-  // batch of observations before it is normalised. With `clip_actions` the
-  // environments receive actions clipped to the actuators' control range
-  // (the rollout keeps the sampled ones, whose log-probabilities PPO needs).
-  // The first `argmax_option_envs` environments take the argmax option with
-  // a sampled action (ActMode::kArgmaxOptions), the others sample both.
-  // Draws from `generator`, or from LibTorch's default one when none is given.
+  // Runs `steps` steps in every environment, sampling from `policy`, whose
+  // observation statistics stay as they were for the whole rollout; with
+  // `update_normalizer` they absorb the rollout's observations afterwards.
+  // With `clip_actions` the environments receive actions clipped to the
+  // actuators' control range (the rollout keeps the sampled ones, whose
+  // log-probabilities PPO needs). The first `argmax_option_envs`
+  // environments take the argmax option with a sampled action
+  // (ActMode::kArgmaxOptions), the others sample both.
   Rollout collect(PolicyImpl& policy, int steps, bool update_normalizer,
-                  bool clip_actions, int argmax_option_envs = 0,
-                  c10::optional<at::Generator> generator = c10::nullopt);
+                  bool clip_actions, int argmax_option_envs = 0);
 
-  // Everything a resumed run needs to go on bit for bit: each environment's
-  // state, the previous options and the running episode returns. load()
-  // throws std::invalid_argument (changing nothing) for a state that does
-  // not fit.
+  // Everything a resumed run needs to go on bit for bit: each slice's
+  // environments, random stream, previous options and running episode
+  // returns. load() throws std::invalid_argument for a state that does not
+  // fit (another number of environments or slicing); the collector is then
+  // left part loaded, for the caller to discard.
   void save(torch::serialize::OutputArchive& archive) const;
   void load(torch::serialize::InputArchive& archive);
 
-  int envs() const { return batch_.size(); }
-  int observation_size() const { return batch_.observation_size(); }
-  int action_size() const { return batch_.action_size(); }
+  int envs() const { return envs_; }
+  int slices() const { return static_cast<int>(slices_.size()); }
+  int observation_size() const { return slices_.front()->observation_size(); }
+  int action_size() const { return slices_.front()->action_size(); }
 
  private:
-  EnvBatch batch_;
-  ControlLimits limits_;
-  torch::Tensor prev_options_;          // (B), N at episode starts
-  std::vector<double> episode_return_;  // running, per environment
-  std::vector<int> episode_length_;
+  int envs_;
+  std::vector<std::unique_ptr<RolloutSlice>> slices_;
+  ThreadPool pool_;
 };
 
 }  // namespace hairl

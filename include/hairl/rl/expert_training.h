@@ -19,7 +19,8 @@ struct ExpertConfig {
   uint64_t total_steps = 3000000;
   int eval_every = 10;     // iterations between evaluations
   int eval_episodes = 10;  // deterministic episodes per evaluation
-  ThreadCount threads;  // environment threads (nn/threads.h); auto: every core
+  ThreadCount
+      threads;  // rollout slice threads (nn/threads.h); auto: every core
   PolicyConfig policy;
   PpoConfig ppo;
 

@@ -27,7 +27,12 @@ enum class LrSchedule { kLinear, kConstant };
 const EnumNames<LrSchedule>& enum_names(LrSchedule);
 
 struct PpoConfig {
-  int envs = 8;     // environments stepped together
+  int envs = 8;  // environments stepped together
+  // Environments per rollout slice (RolloutSlice): a slice rolls out on one
+  // thread with its own random stream, so results depend on it, never on
+  // the thread count; envs / slice_envs slices is the most threads a
+  // rollout can use.
+  int slice_envs = 4;
   int steps = 512;  // per environment per iteration
   int epochs = 10;
   int minibatch = 256;
@@ -54,6 +59,7 @@ struct PpoConfig {
   template <class V>
   void visit(V& v) {
     v("envs", envs);
+    v("slice_envs", slice_envs);
     v("steps", steps);
     v("epochs", epochs);
     v("minibatch", minibatch);

@@ -27,11 +27,13 @@ struct BatchStep {
 
 class EnvBatch {
  public:
-  // Environment i is an Env seeded derive_seed(seed, i). `threads` step the
-  // environments in fixed slices, each environment on its own mjData and
-  // random stream, so results do not depend on the thread count.
+  // Environment i is an Env seeded derive_seed(seed, first_index + i), so a
+  // batch cut in parts (rollout slices) seeds its environments as the whole
+  // would. `threads` step the environments in fixed slices, each environment
+  // on its own mjData and random stream, so results do not depend on the
+  // thread count.
   EnvBatch(ModelPtr model, std::shared_ptr<const Task> task, int count,
-           uint64_t seed, int threads = 1);
+           uint64_t seed, int threads = 1, int first_index = 0);
 
   // Resets every environment; returns the first observations.
   const RowMatrix& reset();

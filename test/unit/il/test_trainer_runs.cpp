@@ -140,6 +140,7 @@ TEST(Trainer, GivesTheSameRunWithAnyThreadCount) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
   TrainerConfig config = tiny_config("hairl");
   config.ppo.envs = 4;
+  config.ppo.slice_envs = 1;  // four slices for up to four threads
   std::vector<std::string> runs;
   std::vector<std::vector<torch::Tensor>> weights;
   for (int threads : {1, 2, 4}) {

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <sstream>
+
 #include "../point_task.h"
 #include "hairl/rl/collector.h"
 #include "hairl/rl/evaluation.h"
@@ -66,7 +68,7 @@ TEST(Collector, RecordsTruncationValuesAndEpisodeStarts) {
   auto f = test::point_reach();
   torch::manual_seed(0);
   Policy policy = small_point_policy(2);
-  Collector collector(f.model, f.task, 3, 1);
+  Collector collector(f.model, f.task, 3, 2, 1);
   const Rollout r = collector.collect(*policy, 60, true, true);
   ASSERT_EQ(r.observations.size(0), 180);
   // The horizon is 50: every environment is truncated once, at step 49.
@@ -91,7 +93,7 @@ TEST(Collector, ArgmaxOptionEnvsTakeTheArgmaxAndTheHighLevelSkipsThem) {
   auto f = test::point_reach();
   torch::manual_seed(0);
   Policy policy = small_point_policy(3);
-  Collector collector(f.model, f.task, 4, 1);
+  Collector collector(f.model, f.task, 4, 2, 1);
   const Rollout r = collector.collect(*policy, 30, true, true, 3);
   for (int t = 0; t < 30; ++t) {
     for (int b = 0; b < 4; ++b) {
@@ -134,6 +136,110 @@ TEST(Collector, ArgmaxOptionEnvsTakeTheArgmaxAndTheHighLevelSkipsThem) {
   EXPECT_TRUE(low_moved);
 }
 
+void expect_same_rollouts(const Rollout& a, const Rollout& b) {
+  for (torch::Tensor Rollout::*field :
+       {&Rollout::observations, &Rollout::prev_options, &Rollout::options,
+        &Rollout::options_sampled, &Rollout::actions, &Rollout::log_prob_high,
+        &Rollout::log_prob_low, &Rollout::value_high, &Rollout::value_low,
+        &Rollout::env_rewards, &Rollout::terminated, &Rollout::truncated,
+        &Rollout::truncation_value, &Rollout::last_value}) {
+    EXPECT_TRUE((a.*field).equal(b.*field));
+  }
+  EXPECT_EQ(a.episode_returns, b.episode_returns);
+  EXPECT_EQ(a.episode_lengths, b.episode_lengths);
+}
+
+// Five environments in slices of 2, 2 and 1: any thread count gives the same
+// rollouts and normaliser, the slices run side by side.
+TEST(Collector, GivesTheSameRolloutsWithAnyThreadCount) {
+  auto f = test::point_reach();
+  std::vector<Rollout> rollouts;
+  std::vector<torch::Tensor> normalized;
+  for (int threads : {1, 2, 3, 8}) {
+    torch::manual_seed(0);
+    Policy policy = small_point_policy(2);
+    Collector collector(f.model, f.task, 5, 2, 7, threads);
+    EXPECT_EQ(collector.slices(), 3);
+    collector.collect(*policy, 70, true, true, 1);
+    rollouts.push_back(collector.collect(*policy, 40, true, true, 1));
+    normalized.push_back(policy->normalize(torch::ones({1, 2})));
+  }
+  for (size_t i = 1; i < rollouts.size(); ++i) {
+    SCOPED_TRACE("thread count " + std::to_string(i));
+    expect_same_rollouts(rollouts[0], rollouts[i]);
+    EXPECT_TRUE(normalized[0].equal(normalized[i]));
+  }
+  // The horizon is 50: every environment's second episode ended in it.
+  EXPECT_EQ(rollouts[0].episode_lengths, (std::vector<int>(5, 50)));
+}
+
+// Environment i starts from the same state whatever the slicing (its seed
+// is the batch's), and a slice draws from its own stream.
+TEST(Collector, SeedsEachEnvironmentAsTheWholeBatchWould) {
+  auto f = test::point_reach();
+  torch::manual_seed(0);
+  Policy policy = small_point_policy(2);
+  Collector whole(f.model, f.task, 4, 4, 3), sliced(f.model, f.task, 4, 1, 3);
+  const Rollout a = whole.collect(*policy, 1, false, true);
+  const Rollout b = sliced.collect(*policy, 1, false, true);
+  EXPECT_TRUE(a.observations.equal(b.observations));
+  EXPECT_FALSE(a.actions.equal(b.actions));
+}
+
+// The normaliser holds still during a rollout and takes in its observations
+// after it: updating it changes nothing the rollout saw.
+TEST(Collector, UpdatesTheNormaliserAfterTheRollout) {
+  auto f = test::point_reach();
+  std::vector<Rollout> rollouts;
+  std::vector<Policy> policies;
+  for (bool update : {true, false}) {
+    torch::manual_seed(0);
+    policies.push_back(small_point_policy(2));
+    Collector collector(f.model, f.task, 2, 1, 3);
+    rollouts.push_back(collector.collect(*policies.back(), 20, update, true));
+  }
+  expect_same_rollouts(rollouts[0], rollouts[1]);
+  const torch::Tensor probe = torch::tensor({{0.5f, -0.25f}});
+  EXPECT_FALSE(
+      policies[0]->normalize(probe).equal(policies[1]->normalize(probe)));
+}
+
+// A collector saved and loaded into another of the same slicing goes on
+// with the same rollouts; another slicing is refused by name.
+TEST(Collector, ResumesFromItsStateAndRefusesAnotherSlicing) {
+  auto f = test::point_reach();
+  torch::manual_seed(0);
+  Policy policy = small_point_policy(2);
+  Collector first(f.model, f.task, 3, 2, 5);
+  first.collect(*policy, 30, false, true);
+  torch::serialize::OutputArchive out;
+  first.save(out);
+  std::ostringstream bytes;
+  out.save_to(bytes);
+  const Rollout expected = first.collect(*policy, 30, false, true);
+
+  auto archive = [&] {
+    torch::serialize::InputArchive in;
+    std::istringstream stream(bytes.str());
+    in.load_from(stream);
+    return in;
+  };
+  Collector second(f.model, f.task, 3, 2, 99);
+  torch::serialize::InputArchive in = archive();
+  second.load(in);
+  expect_same_rollouts(expected, second.collect(*policy, 30, false, true));
+
+  Collector other(f.model, f.task, 3, 1, 5);
+  torch::serialize::InputArchive again = archive();
+  try {
+    other.load(again);
+    ADD_FAILURE() << "another slicing loaded";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("slices of 2"), std::string::npos)
+        << e.what();
+  }
+}
+
 // Trains on the point task; returns the deterministic evaluation return.
 double train_point(PolicyKind kind, uint64_t seed, int iterations,
                    double* before = nullptr) {
@@ -154,7 +260,8 @@ double train_point(PolicyKind kind, uint64_t seed, int iterations,
   ppo_config.lr_low = ppo_config.lr_high = ppo_config.lr_critic = 1e-3;
   ppo_config.normalize_rewards = false;
   Ppo ppo(policy, ppo_config);
-  Collector collector(f.model, f.task, ppo_config.envs, seed);
+  Collector collector(f.model, f.task, ppo_config.envs, ppo_config.slice_envs,
+                      seed);
   if (before)
     *before = evaluate_policy(*policy, f.model, f.task, 10, 99,
                               ActMode::kDeterministic)
