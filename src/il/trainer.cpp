@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -65,6 +66,7 @@ void Trainer::State::build() {
   if (algo.directed_info) ppo_config.entropy_high += config.di_entropy;
   run = std::make_unique<PpoRun>(config.task, model_dir, config.seed, threads,
                                  config.policy, ppo_config);
+  update_threads = std::make_unique<ThreadPool>(std::min(threads, 2));
   policy()->eval();
   if (algo.imitation == Imitation::kBc || config.bc_interleave_epochs > 0) {
     cloning = std::make_unique<BehaviourCloning>(policy(), config.bc_lr,
@@ -323,29 +325,36 @@ void Trainer::State::clone_demos(BehaviourCloning& cloner, int epochs,
   p.time_ppo += since(start);
 }
 
-torch::Tensor Trainer::State::train_posterior(const Rollout& rollout,
-                                              TrainerProgress& p) {
+Trainer::State::PosteriorStep Trainer::State::posterior_step(
+    const Rollout& rollout, TrainerProgress& p) {
   const auto start = Clock::now();
-  const Segments segments = rollout_segments(
-      rollout.prev_options, rollout.steps, rollout.envs, options());
+  auto segments = std::make_shared<const Segments>(rollout_segments(
+      rollout.prev_options, rollout.steps, rollout.envs, options()));
   // The bonus is the posterior's view before this iteration's update (its
   // first pass), so the reward does not chase the step just taken.
-  torch::Tensor bonus;
-  for (int epoch = 0; epoch < config.posterior_epochs; ++epoch) {
-    const torch::Tensor log_p = posterior->log_probs(
-        rollout.observations, rollout.prev_options, segments);
-    if (epoch == 0) {
-      bonus =
-          log_p.detach().gather(-1, rollout.options.unsqueeze(-1)).squeeze(-1);
-    }
-    const torch::Tensor loss = torch::nll_loss(log_p, rollout.options);
-    posterior_optimizer->zero_grad();
-    loss.backward();
-    posterior_optimizer->step();
-    p.posterior_loss = loss.item<double>();
-  }
+  torch::Tensor first = posterior->log_probs(rollout.observations,
+                                             rollout.prev_options, *segments);
+  PosteriorStep step;
+  step.bonus =
+      first.detach().gather(-1, rollout.options.unsqueeze(-1)).squeeze(-1);
   p.time_posterior += since(start);
-  return bonus;
+  step.update = [this, &rollout, &p, segments, first]() mutable {
+    const auto start = Clock::now();
+    for (int epoch = 0; epoch < config.posterior_epochs; ++epoch) {
+      const torch::Tensor log_p =
+          epoch == 0 ? first
+                     : posterior->log_probs(rollout.observations,
+                                            rollout.prev_options, *segments);
+      const torch::Tensor loss = torch::nll_loss(log_p, rollout.options);
+      posterior_optimizer->zero_grad();
+      loss.backward();
+      posterior_optimizer->step();
+      p.posterior_loss = loss.item<double>();
+    }
+    first = torch::Tensor();  // its graph
+    p.time_posterior += since(start);
+  };
+  return step;
 }
 
 TrainerProgress Trainer::iterate() {
@@ -392,18 +401,25 @@ TrainerProgress Trainer::iterate() {
     torch::Tensor rewards = s.config.il_weight * s.reward->rewards(rollout);
     p.imitation_reward = rewards.mean().item<double>();
     if (s.config.absorbing) p.absorbing_reward = s.reward->absorbing_reward();
+    std::function<void()> posterior_update;
     if (s.trains_posterior()) {
-      const torch::Tensor bonus = s.train_posterior(rollout, p);
-      if (s.algo.directed_info) rewards = rewards + s.config.di_weight * bonus;
+      State::PosteriorStep step = s.posterior_step(rollout, p);
+      if (s.algo.directed_info) {
+        rewards = rewards + s.config.di_weight * step.bonus;
+      }
+      posterior_update = std::move(step.update);
     }
-    phase = Clock::now();
-    if (ppo.normalize_rewards) {
-      rewards = s.run->scaler->scale(
-          rewards, rollout.terminated.logical_or(rollout.truncated),
-          rollout.steps);
-    }
-    p.ppo = s.run->ppo->update(rollout, rewards, progress, s.generator);
-    p.time_ppo = since(phase);
+    s.update_threads->parallel_for(posterior_update ? 2 : 1, [&](int task) {
+      if (task == 1) return posterior_update();
+      const auto phase = Clock::now();
+      if (ppo.normalize_rewards) {
+        rewards = s.run->scaler->scale(
+            rewards, rollout.terminated.logical_or(rollout.truncated),
+            rollout.steps);
+      }
+      p.ppo = s.run->ppo->update(rollout, rewards, progress, s.generator);
+      p.time_ppo = since(phase);
+    });
     if (s.cloning) {
       // Means only: AIRL's -log pi reward sets the std.
       s.clone_demos(*s.cloning, s.config.bc_interleave_epochs,

@@ -4,9 +4,11 @@
 
 #include <torch/torch.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 
+#include "hairl/core/thread_pool.h"
 #include "hairl/il/adversarial_reward.h"
 #include "hairl/il/behaviour_cloning.h"
 #include "hairl/il/demo_batch.h"
@@ -48,6 +50,8 @@ struct Trainer::State {
   std::unique_ptr<PeriodicEvaluation> evaluation;
   std::unique_ptr<CsvLog> log;
   DemoBatch demos;  // the training demos
+  // Updates that share no parameter, side by side (PPO and the posterior).
+  std::unique_ptr<ThreadPool> update_threads;
 
   int iteration = 0;
   uint64_t env_steps = 0;
@@ -69,9 +73,15 @@ struct Trainer::State {
   // `labeling` (see BehaviourCloning::fit).
   void clone_demos(BehaviourCloning& cloning, int epochs, DemoLabeling labeling,
                    bool fit_std, TrainerProgress& p);
-  // The posterior's bonus log P(Z | ...) of the rollout's options, then its
-  // update on them.
-  torch::Tensor train_posterior(const Rollout& rollout, TrainerProgress& p);
+  // The posterior's bonus log P(Z | ...) of the rollout's options, and its
+  // update on them to run after (beside PPO's: they share no parameter and
+  // the posterior draws nothing). The update reads `rollout` and writes
+  // p's posterior fields.
+  struct PosteriorStep {
+    torch::Tensor bonus;
+    std::function<void()> update;
+  };
+  PosteriorStep posterior_step(const Rollout& rollout, TrainerProgress& p);
 
   // trainer_state.cpp:
   void save_state() const;
