@@ -26,7 +26,7 @@ find_package(Threads REQUIRED)
 add_message_files(FILES Action.msg DemoInfo.msg Observation.msg
   OptionSwitch.msg RecordProgress.msg TrainProgress.msg)
 add_service_files(FILES Evaluate.srv GetInfo.srv LoadCheckpoint.srv
-  RecordDemos.srv Reset.srv SetOption.srv Step.srv Train.srv)
+  RecordDemos.srv Reset.srv RolloutJob.srv SetOption.srv Step.srv Train.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 # Downstream catkin packages get MuJoCo's and Eigen's paths through catkin.
@@ -99,7 +99,8 @@ add_library(hairl_learning
   src/rl/ppo_run.cpp
   src/rl/reward_scaler.cpp
   src/rl/rollout_slice.cpp
-  src/rl/segments.cpp)
+  src/rl/segments.cpp
+  src/rl/slice_job.cpp)
 target_link_libraries(hairl_learning PUBLIC hairl_core ${TORCH_LIBRARIES}
   PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
 # <torch/torch.h> costs ~18 s per file: compile it once.
@@ -142,6 +143,11 @@ target_include_directories(policy_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(policy_node hairl_learning ${catkin_LIBRARIES})
 add_dependencies(policy_node ${PROJECT_NAME}_generate_messages_cpp)
 
+add_executable(rollout_worker src/nodes/rollout_worker.cpp)
+target_include_directories(rollout_worker PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(rollout_worker hairl_learning ${catkin_LIBRARIES})
+add_dependencies(rollout_worker ${PROJECT_NAME}_generate_messages_cpp)
+
 add_executable(demo_recorder src/nodes/demo_recorder.cpp)
 target_include_directories(demo_recorder PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(demo_recorder hairl_ros ${catkin_LIBRARIES})
@@ -154,7 +160,8 @@ target_include_directories(hairl_runs PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_runs PUBLIC hairl_ros hairl_learning)
 add_dependencies(hairl_runs ${PROJECT_NAME}_generate_messages_cpp)
 
-add_executable(trainer_node src/nodes/trainer_node.cpp)
+add_executable(trainer_node src/nodes/trainer_node.cpp
+  src/nodes/rollout_workers.cpp)
 target_include_directories(trainer_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(trainer_node hairl_runs hairl_viz
   ${catkin_LIBRARIES})
@@ -234,7 +241,7 @@ add_custom_command(TARGET train_expert POST_BUILD
 install(CODE "execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink
   \${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/train_expert
   \${CMAKE_INSTALL_PREFIX}/${CATKIN_GLOBAL_BIN_DESTINATION}/train_expert)")
-install(TARGETS hairl_core hairl_learning hairl_ros hairl_runs hairl_viz hairl_bench_demos demo_recorder trainer_node
+install(TARGETS hairl_core hairl_learning hairl_ros hairl_runs hairl_viz hairl_bench_demos demo_recorder trainer_node rollout_worker
   sim_node policy_node hairl_bench
   hairl_bench_options hairl_bench_policy hairl_bench_ros sim_demo
   train_expert watch_episodes
@@ -285,6 +292,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/nn/test_antpush_expert.cpp
     test/unit/rl/test_ppo.cpp
     test/unit/rl/test_segments.cpp
+    test/unit/rl/test_slice_job.cpp
     test/unit/rl/test_expert_training.cpp
     test/unit/io/test_checkpoint.cpp
     test/unit/il/test_progress.cpp
@@ -334,6 +342,14 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_trainer_node PRIVATE
     HAIRL_TRAIN_TOOL="$<TARGET_FILE:hairl_train>")
   add_dependencies(test_trainer_node trainer_node hairl_train
+    ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest_gtest(test_rollout_workers test/ros/workers.test
+    test/ros/test_rollout_workers.cpp)
+  target_include_directories(test_rollout_workers PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_rollout_workers ${catkin_LIBRARIES})
+  target_compile_definitions(test_rollout_workers PRIVATE
+    HAIRL_TRAIN_TOOL="$<TARGET_FILE:hairl_train>")
+  add_dependencies(test_rollout_workers trainer_node rollout_worker hairl_train
     ${PROJECT_NAME}_generate_messages_cpp)
 
   add_rostest_gtest(test_rviz test/ros/rviz.test test/ros/test_rviz.cpp)

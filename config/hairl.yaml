@@ -226,6 +226,13 @@ antpush:
   airl_reward: logit
   airl_temperature: 0.01
   airl_option_temperature: 0
+  # Absorbing states (f-alone's negative reward made an early fall pay) and
+  # half the rollouts on the argmax option, as evaluated: 97 % success on
+  # 100 episodes on each of 3 seeds, against 90-93 % without them
+  # (bench/results/README.md, "AntPush: a longer budget, and absorbing
+  # states").
+  absorbing: true
+  argmax_option_envs: 4
   # Compute-limited budget (614,400 steps; the reference: 2,000 iterations,
   # 8.2 M); the learning rates anneal to 0 over it.
   iterations: 150

@@ -17,6 +17,8 @@
   <arg name="eval_episodes" default="0" doc="episodes of the final evaluation; 0 = the config's final_episodes (20)"/>
   <arg name="exit_when_done" default="true" doc="end the launch when the run ends (false: keep serving ~train and ~evaluate)"/>
   <arg name="video" default="true" doc="film one deterministic episode of the final policy into OUTPUT/final.mp4, named in the final report"/>
+  <arg name="workers" default="0" doc="rollout_worker nodes to start on this machine (more can join from other machines: rollout_workers.launch); the result does not change"/>
+  <arg name="worker_timeout" default="60" doc="seconds a rollout may take on the workers before their unfinished slices run in trainer_node"/>
 
   <!-- Not required="true": at the run's end the node ends the launch
        itself (hairl/ros/launch_end.h), without roslaunch's red "REQUIRED
@@ -35,5 +37,9 @@
     <param name="final_video" value="$(arg video)"/>
     <param name="autostart" value="true"/>
     <param name="resume" value="$(arg resume)"/>
+    <param name="worker_timeout" value="$(arg worker_timeout)"/>
   </node>
+  <include if="$(eval arg('workers') > 0)" file="$(find hairl)/launch/rollout_workers.launch">
+    <arg name="count" value="$(arg workers)"/>
+  </include>
 </launch>

@@ -197,6 +197,11 @@ void Trainer::set_iterations(int iterations) {
   s_->config.iterations = iterations;
   write_file_atomically(s_->files.config, trainer_config_to_yaml(s_->config));
 }
+
+void Trainer::set_slice_dispatcher(SliceDispatcher* dispatcher) {
+  s_->run->collector->set_dispatcher(dispatcher);
+}
+
 const TrainerConfig& Trainer::config() const { return s_->config; }
 const RunFiles& Trainer::files() const { return s_->files; }
 int Trainer::iteration() const { return s_->iteration; }

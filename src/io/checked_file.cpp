@@ -83,17 +83,27 @@ void write_file_atomically(const std::string& path,
   });
 }
 
-void write_checked_file(const std::string& path, const std::string& kind,
-                        uint32_t version, const std::string& payload) {
+std::string checked_bytes(const std::string& kind, uint32_t version,
+                          const std::string& payload) {
   std::string header = magic_for(kind);
   put<uint32_t>(header, version);
   put<uint64_t>(header, payload.size());
   put<uint64_t>(header, fnv1a(payload));
-  write_file_atomically(path, header + payload);
+  return header + payload;
+}
+
+void write_checked_file(const std::string& path, const std::string& kind,
+                        uint32_t version, const std::string& payload) {
+  write_file_atomically(path, checked_bytes(kind, version, payload));
 }
 
 std::string read_checked_file(const std::string& path, const std::string& kind,
                               uint32_t version) {
+  return checked_payload(read_checkpoint_file(path, kind), path, kind, version);
+}
+
+std::string read_checkpoint_file(const std::string& path,
+                                 const std::string& kind) {
   // A directory opens as a stream and fails on the first read, with a
   // message about filebufs.
   std::error_code error;
@@ -105,15 +115,19 @@ std::string read_checked_file(const std::string& path, const std::string& kind,
   if (!in)
     throw CheckpointError("checkpoint '" + path +
                           "' does not exist or cannot be read");
-  const std::string data{std::istreambuf_iterator<char>(in), {}};
+  return std::string{std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string checked_payload(const std::string& data, const std::string& name,
+                            const std::string& kind, uint32_t version) {
   if (data.size() < kHeaderSize ||
       data.compare(0, kMagicSize, magic_for(kind)) != 0) {
-    throw CheckpointError("'" + path + "' is not a hairl " + kind +
+    throw CheckpointError("'" + name + "' is not a hairl " + kind +
                           " checkpoint (or its header is damaged)");
   }
   const uint32_t file_version = get<uint32_t>(data, kMagicSize);
   if (file_version != version) {
-    throw CheckpointError("checkpoint '" + path + "' has format version " +
+    throw CheckpointError("checkpoint '" + name + "' has format version " +
                           std::to_string(file_version) +
                           "; this hairl reads version " +
                           std::to_string(version));
@@ -121,13 +135,13 @@ std::string read_checked_file(const std::string& path, const std::string& kind,
   const uint64_t size = get<uint64_t>(data, kMagicSize + 4);
   const uint64_t checksum = get<uint64_t>(data, kMagicSize + 12);
   if (data.size() - kHeaderSize != size) {
-    throw CheckpointError("checkpoint '" + path + "' is truncated: " +
+    throw CheckpointError("checkpoint '" + name + "' is truncated: " +
                           std::to_string(data.size() - kHeaderSize) + " of " +
                           std::to_string(size) + " payload bytes");
   }
   std::string payload = data.substr(kHeaderSize);
   if (fnv1a(payload) != checksum) {
-    throw CheckpointError("checkpoint '" + path +
+    throw CheckpointError("checkpoint '" + name +
                           "' is corrupt: its checksum does not match");
   }
   return payload;

@@ -35,9 +35,10 @@ T read_value(torch::serialize::InputArchive& archive, const std::string& path,
                           "' has the wrong type");
   }
 }
-PolicyCheckpoint read_checkpoint(const std::string& path) {
+PolicyCheckpoint read_checkpoint(const std::string& data,
+                                 const std::string& path) {
   const std::string payload =
-      read_checked_file(path, kKind, kPolicyCheckpointVersion);
+      checked_payload(data, path, kKind, kPolicyCheckpointVersion);
   torch::serialize::InputArchive archive;
   archive.load_from(payload.data(), payload.size());
   PolicyCheckpoint checkpoint;
@@ -97,8 +98,8 @@ PolicyCheckpoint read_checkpoint(const std::string& path) {
 }
 }  // namespace
 
-void save_policy(const std::string& path, const std::string& task,
-                 PolicyImpl& policy, uint64_t training_steps) {
+std::string policy_checkpoint_bytes(const std::string& task, PolicyImpl& policy,
+                                    uint64_t training_steps) {
   torch::serialize::OutputArchive archive;
   archive.write("task", c10::IValue(task));
   archive.write("observation_size",
@@ -113,19 +114,30 @@ void save_policy(const std::string& path, const std::string& task,
   archive.write("policy", weights);
   std::ostringstream payload;
   archive.save_to(payload);
-  write_checked_file(path, kKind, kPolicyCheckpointVersion, payload.str());
+  return checked_bytes(kKind, kPolicyCheckpointVersion, payload.str());
 }
 
-PolicyCheckpoint load_policy(const std::string& path) {
+void save_policy(const std::string& path, const std::string& task,
+                 PolicyImpl& policy, uint64_t training_steps) {
+  write_file_atomically(path,
+                        policy_checkpoint_bytes(task, policy, training_steps));
+}
+
+PolicyCheckpoint policy_from_checkpoint_bytes(const std::string& bytes,
+                                              const std::string& name) {
   try {
-    return read_checkpoint(path);
+    return read_checkpoint(bytes, name);
   } catch (const CheckpointError&) {
     throw;
   } catch (const std::exception& e) {
     // LibTorch's readers throw several kinds of errors on damaged archives.
-    throw CheckpointError("checkpoint '" + path + "' is damaged (" +
+    throw CheckpointError("checkpoint '" + name + "' is damaged (" +
                           first_line(e.what()) + ")");
   }
+}
+
+PolicyCheckpoint load_policy(const std::string& path) {
+  return policy_from_checkpoint_bytes(read_checkpoint_file(path, kKind), path);
 }
 
 void check_compatible(const PolicyCheckpoint& checkpoint,

@@ -30,6 +30,7 @@
 #include "hairl/sim/model.h"
 #include "hairl/sim/task.h"
 #include "hairl/viz/episode_film.h"
+#include "rollout_workers.h"
 
 namespace {
 
@@ -77,6 +78,13 @@ class Training {
     }
     exit_when_done_ = hairl::param(pnh, "exit_when_done", false);
     final_video_ = hairl::param(pnh, "final_video", false);
+    const double worker_timeout = hairl::param(pnh, "worker_timeout", 60.0);
+    if (!(worker_timeout > 0)) {
+      throw std::invalid_argument(
+          "~worker_timeout is " + std::to_string(worker_timeout) +
+          "; expected the seconds a rollout may take on the workers (> 0)");
+    }
+    workers_ = std::make_unique<hairl::RosSliceDispatcher>(worker_timeout);
     // Latched: `rostopic echo -n1 ~progress` after a run gets its end.
     progress_pub_ =
         pnh.advertise<hairl::TrainProgress>("progress", 100, /*latch=*/true);
@@ -168,6 +176,7 @@ class Training {
       res.message = e.what();
       return true;
     }
+    trainer->set_slice_dispatcher(workers_.get());
     run_id_ = trainer->files().folder;
     last_policy_ = trainer->files().policy;
     res.success = true;
@@ -334,6 +343,7 @@ class Training {
   std::string run_id_, last_policy_;
   bool final_video_ = false;
   std::thread worker_;
+  std::unique_ptr<hairl::RosSliceDispatcher> workers_;  // rollout workers
   ros::Publisher progress_pub_;
   ros::ServiceServer train_srv_, stop_srv_, evaluate_srv_;
 };

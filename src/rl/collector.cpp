@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "hairl/io/checkpoint.h"
+
 namespace hairl {
 
 namespace {
@@ -22,7 +24,8 @@ int checked_slice_envs(int envs, int slice_envs) {
 
 Collector::Collector(ModelPtr model, std::shared_ptr<const Task> task, int envs,
                      int slice_envs, uint64_t seed, int threads)
-    : envs_(envs),
+    : task_name_(task->name()),
+      envs_(envs),
       pool_(std::max(
           1,
           std::min(threads, (envs + checked_slice_envs(envs, slice_envs) - 1) /
@@ -43,16 +46,69 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
   }
   // Set once, here: the slices' threads must not write the module's flags.
   const EvalMode eval_mode(policy);
-  std::vector<SliceRollout> parts(slices_.size());
-  pool_.parallel_for(slices(), [&](int i) {
-    RolloutSlice& slice = *slices_[i];
-    const int argmax_envs =
-        std::clamp(argmax_option_envs - slice.first_env(), 0, slice.envs());
-    parts[i] = slice.collect(policy, steps, clip_actions, argmax_envs);
+  std::vector<int> local;
+  std::vector<SliceRollout> parts =
+      dispatch(policy, steps, clip_actions, argmax_option_envs, &local);
+  pool_.parallel_for(static_cast<int>(local.size()), [&](int k) {
+    RolloutSlice& slice = *slices_[local[k]];
+    parts[local[k]] = slice.collect(policy, steps, clip_actions,
+                                    argmax_envs(slice, argmax_option_envs));
   });
   SliceRollout all = join_slices(parts);
   if (update_normalizer) policy.update_normalizer(all.raw_observations);
   return std::move(all.rollout);
+}
+
+int Collector::argmax_envs(const RolloutSlice& slice,
+                           int argmax_option_envs) const {
+  return std::clamp(argmax_option_envs - slice.first_env(), 0, slice.envs());
+}
+
+std::vector<SliceRollout> Collector::dispatch(PolicyImpl& policy, int steps,
+                                              bool clip_actions,
+                                              int argmax_option_envs,
+                                              std::vector<int>* local) {
+  std::vector<SliceRollout> parts(slices_.size());
+  if (dispatcher_ == nullptr) {
+    for (int i = 0; i < slices(); ++i) local->push_back(i);
+    return parts;
+  }
+  const std::string policy_bytes =
+      policy_checkpoint_bytes(task_name_, policy, 0);
+  std::vector<SliceJob> jobs;
+  for (const auto& slice : slices_) {
+    SliceJob job;
+    job.task = task_name_;
+    job.first_env = slice->first_env();
+    job.envs = slice->envs();
+    job.steps = steps;
+    job.clip_actions = clip_actions;
+    job.argmax_envs = argmax_envs(*slice, argmax_option_envs);
+    job.slice_state = slice_state_bytes(*slice);
+    job.policy = policy_bytes;
+    jobs.push_back(std::move(job));
+  }
+  const std::vector<std::optional<SliceJobResult>> results =
+      dispatcher_->run(jobs);
+  for (int i = 0; i < slices(); ++i) {
+    if (i < static_cast<int>(results.size()) && results[i]) {
+      try {
+        SliceRollout part = decode_slice_rollout(results[i]->rollout);
+        if (part.rollout.steps != steps ||
+            part.rollout.envs != slices_[i]->envs()) {
+          throw std::invalid_argument("a slice's rollout of another shape");
+        }
+        load_slice_state(*slices_[i], results[i]->slice_state);
+        parts[i] = std::move(part);
+        continue;
+      } catch (const std::invalid_argument&) {
+        // A damaged result: the slice as it was, run here.
+        load_slice_state(*slices_[i], jobs[i].slice_state);
+      }
+    }
+    local->push_back(i);
+  }
+  return parts;
 }
 
 void Collector::save(torch::serialize::OutputArchive& archive) const {

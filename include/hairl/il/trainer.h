@@ -25,6 +25,8 @@
 
 namespace hairl {
 
+class SliceDispatcher;
+
 // The files of a run folder.
 struct RunFiles {
   explicit RunFiles(std::string folder);
@@ -51,6 +53,9 @@ class Trainer {
   // on: the run is then not the one a fresh run of that budget would be.
   // Throws std::invalid_argument below the iterations already done.
   void set_iterations(int iterations);
+  // Rollout slices go to `dispatcher` (rollout workers) before they run in
+  // this process; null: all run here. The result is the same either way.
+  void set_slice_dispatcher(SliceDispatcher* dispatcher);
   // One iteration; checkpoints when due and after the last iteration.
   TrainerProgress iterate();
   // Writes the state (resumable), the current policy and the curve.

@@ -37,4 +37,16 @@ void write_checked_file(const std::string& path, const std::string& kind,
 std::string read_checked_file(const std::string& path, const std::string& kind,
                               uint32_t version);
 
+// A `kind` checkpoint file's bytes, unchecked. Throws CheckpointError for a
+// folder or a file that cannot be read.
+std::string read_checkpoint_file(const std::string& path,
+                                 const std::string& kind);
+
+// The same checked format in memory (what a checked file holds), for bytes
+// sent to another process; `name` says where they came from in messages.
+std::string checked_bytes(const std::string& kind, uint32_t version,
+                          const std::string& payload);
+std::string checked_payload(const std::string& data, const std::string& name,
+                            const std::string& kind, uint32_t version);
+
 }  // namespace hairl

@@ -33,6 +33,14 @@ void save_policy(const std::string& path, const std::string& task,
 // the stored configuration.
 PolicyCheckpoint load_policy(const std::string& path);
 
+// A checkpoint as bytes (what save_policy writes), for a policy sent to
+// another process (rollout workers), and back; `name` says where the bytes
+// came from in messages. The same checks and errors as load_policy.
+std::string policy_checkpoint_bytes(const std::string& task, PolicyImpl& policy,
+                                    uint64_t training_steps);
+PolicyCheckpoint policy_from_checkpoint_bytes(const std::string& bytes,
+                                              const std::string& name);
+
 // Throws CheckpointError unless the checkpoint is for `task` with these
 // sizes.
 void check_compatible(const PolicyCheckpoint& checkpoint,

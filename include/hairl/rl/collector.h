@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "hairl/core/thread_pool.h"
@@ -12,6 +13,7 @@
 #include "hairl/rl/control_limits.h"
 #include "hairl/rl/rollout.h"
 #include "hairl/rl/rollout_slice.h"
+#include "hairl/rl/slice_job.h"
 
 namespace torch::serialize {
 class InputArchive;
@@ -48,15 +50,28 @@ class Collector {
   void save(torch::serialize::OutputArchive& archive) const;
   void load(torch::serialize::InputArchive& archive);
 
+  // Slices go to `dispatcher` first (rollout workers) and run here when it
+  // returns nothing for them: the rollout is the same either way. Null (the
+  // default): every slice runs here. The dispatcher must outlive its use.
+  void set_dispatcher(SliceDispatcher* dispatcher) { dispatcher_ = dispatcher; }
+
   int envs() const { return envs_; }
   int slices() const { return static_cast<int>(slices_.size()); }
   int observation_size() const { return slices_.front()->observation_size(); }
   int action_size() const { return slices_.front()->action_size(); }
 
  private:
+  // The slices `dispatcher_` ran; the others' indices go to `local`.
+  std::vector<SliceRollout> dispatch(PolicyImpl& policy, int steps,
+                                     bool clip_actions, int argmax_option_envs,
+                                     std::vector<int>* local);
+  int argmax_envs(const RolloutSlice& slice, int argmax_option_envs) const;
+
+  std::string task_name_;
   int envs_;
   std::vector<std::unique_ptr<RolloutSlice>> slices_;
   ThreadPool pool_;
+  SliceDispatcher* dispatcher_ = nullptr;
 };
 
 }  // namespace hairl

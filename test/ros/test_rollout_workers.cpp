@@ -1,0 +1,108 @@
+// rostest probe of rollout workers: a train.launch run whose rollout slices
+// went to two rollout_worker nodes equals hairl_train's in-process run of
+// the same configuration, row for row; so does one during which a worker is
+// SIGKILLed and another joins.
+#include <gtest/gtest.h>
+#include <hairl/Train.h>
+#include <hairl/TrainProgress.h>
+#include <std_msgs/UInt64.h>
+
+#include <atomic>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+
+#include "../command.h"
+#include "ros_test_helpers.h"
+
+namespace {
+
+using hairl::test::run_command;
+using hairl::test::wait_for;
+
+std::string root, demos, config;
+
+// metrics.csv without its time columns.
+std::string metrics_without_times(const std::string& run) {
+  const hairl::test::CommandResult r = run_command(
+      "python3 -c \"import csv,sys; rows=list(csv.reader(open('" + run +
+      "/metrics.csv'))); keep=[i for i,n in enumerate(rows[0]) if n not in "
+      "('seconds','steps_per_second') and not n.startswith('time_')]; "
+      "[print(','.join(r[i] for i in keep)) for r in rows]\"");
+  return r.output;
+}
+
+std::string in_process(const std::string& run, int iterations) {
+  const hairl::test::CommandResult r = run_command(
+      std::string(HAIRL_TRAIN_TOOL) + " " + config + " " + run + " --demos " +
+      demos + " --iterations " + std::to_string(iterations) + " 2>&1");
+  EXPECT_EQ(r.status, 0) << r.output;
+  return metrics_without_times(run);
+}
+
+bool run_done(const std::string& run) {
+  std::ifstream result(run + "/result.yaml");
+  return result.good();
+}
+
+uint64_t jobs_of(const std::string& worker) {
+  ros::NodeHandle nh;
+  std::atomic<uint64_t> jobs{0};
+  std::atomic<bool> got{false};
+  ros::Subscriber sub = nh.subscribe<std_msgs::UInt64>(
+      worker + "/jobs", 1, [&](const std_msgs::UInt64::ConstPtr& m) {
+        jobs = m->data;
+        got = true;
+      });
+  wait_for([&] { return got.load(); }, 10.0);
+  return jobs;
+}
+
+TEST(RolloutWorkers, ARunOnWorkersEqualsTheInProcessRun) {
+  const std::string run = root + "/with_workers";
+  ASSERT_TRUE(wait_for([&] { return run_done(run); }, 200.0));
+  // Four slices a rollout, four rollouts: every slice went to a worker.
+  EXPECT_EQ(jobs_of("/rollout_worker_1") + jobs_of("/rollout_worker_2"), 16u);
+  const std::string expected = in_process(root + "/in_process", 4);
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(metrics_without_times(run), expected);
+}
+
+TEST(RolloutWorkers, AKilledWorkersSlicesRunInTheTrainerAndANewOneJoins) {
+  ASSERT_TRUE(wait_for([&] { return run_done(root + "/with_workers"); }, 200));
+  const std::string run = root + "/killed_worker";
+  hairl::Train srv;
+  srv.request.output = run;
+  srv.request.iterations = 30;
+  srv.request.seed = -1;
+  srv.request.demos = {demos};
+  ASSERT_TRUE(ros::service::call("/trainer_node/train", srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  const uint64_t before = jobs_of("/rollout_worker_2");
+  ASSERT_TRUE(
+      wait_for([&] { return jobs_of("/rollout_worker_2") > before; }, 60.0));
+  run_command("pkill -9 -f __name:=rollout_worker_2");
+  run_command(
+      "bash -c 'rosrun hairl rollout_worker __name:=late_worker "
+      "> /dev/null 2>&1 &'");
+  ASSERT_TRUE(wait_for([&] { return run_done(run); }, 200.0));
+  const uint64_t late = jobs_of("/late_worker");
+  run_command("pkill -f __name:=late_worker");
+  EXPECT_GT(late, 0u);
+  EXPECT_EQ(metrics_without_times(run),
+            in_process(root + "/in_process_30", 30));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_rollout_workers");
+  ros::NodeHandle pnh("~");
+  root = pnh.param<std::string>("root", "");
+  demos = pnh.param<std::string>("demos", "");
+  config = pnh.param<std::string>("config", "");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
