@@ -275,9 +275,10 @@ double train_point(PolicyKind kind, uint64_t seed, int iterations,
       .mean();
 }
 
-// Measured over seeds 0-7 for each kind (30 iterations): untrained
-// deterministic returns -27.4 to -20.0, trained -12.5 to -6.6, every run
-// improving by at least 9.4. The bounds below leave a margin on both.
+// Measured over seeds 0-7 for each kind (30 iterations, rollouts in
+// slices): untrained deterministic returns -27.4 to -20.0, trained -10.5 to
+// -6.5, every run improving by at least 11.0. The bounds below leave a
+// margin on both.
 TEST(Ppo, FlatPolicyLearnsToReachTheGoal) {
   for (uint64_t seed : {1, 2}) {
     double before = 0;
