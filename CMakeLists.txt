@@ -176,6 +176,8 @@ target_compile_definitions(hairl_bench_options PRIVATE
   HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 add_executable(hairl_bench_policy src/tools/hairl_bench_policy.cpp)
 target_link_libraries(hairl_bench_policy hairl_learning)
+add_executable(hairl_bench_workers src/tools/hairl_bench_workers.cpp)
+target_link_libraries(hairl_bench_workers hairl_learning)
 add_executable(hairl_bench_ros src/tools/hairl_bench_ros.cpp)
 target_include_directories(hairl_bench_ros PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_bench_ros ${catkin_LIBRARIES})
@@ -243,7 +245,7 @@ install(CODE "execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink
   \${CMAKE_INSTALL_PREFIX}/${CATKIN_GLOBAL_BIN_DESTINATION}/train_expert)")
 install(TARGETS hairl_core hairl_learning hairl_ros hairl_runs hairl_viz hairl_bench_demos demo_recorder trainer_node rollout_worker
   sim_node policy_node hairl_bench
-  hairl_bench_options hairl_bench_policy hairl_bench_ros sim_demo
+  hairl_bench_options hairl_bench_policy hairl_bench_ros hairl_bench_workers sim_demo
   train_expert watch_episodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

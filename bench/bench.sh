@@ -30,6 +30,8 @@ rate_file=$(mktemp)
   echo
   rosrun hairl hairl_bench_policy --calls 20000
   echo
+  rosrun hairl hairl_bench_workers "$repo/config/hairl.yaml" "$repo/models"
+  echo
   rosrun hairl hairl_bench_demos --steps 1000000
   echo
   roslaunch -p "$port" hairl deploy.launch task:=hopper use_sim_time:=false \
