@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # make run: H-AIRL on Hopper from the shipped demos through train.launch, at
 # a smoke budget (ITERATIONS, default 200: about 5.5 minutes on 2 cores,
-# where the policy measured above half the demos' return on seeds 0, 1 and 2; the
+# where the policy measured above half the demos' return on seeds 0, 1 and 2
+# before the rollout slices; the
 # paper's protocol is train.launch's default 2,000), ending in the
 # evaluation table, a video and a still of the learned policy in its
 # options' colours, and the paths of the checkpoint, metrics and curve.
