@@ -19,6 +19,7 @@ namespace hairl {
 class RosSliceDispatcher : public SliceDispatcher {
  public:
   explicit RosSliceDispatcher(double timeout_seconds);
+  bool has_workers() override { return !workers().empty(); }
   std::vector<std::optional<SliceJobResult>> run(
       const std::vector<SliceJob>& jobs) override;
 

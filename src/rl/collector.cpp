@@ -69,7 +69,7 @@ std::vector<SliceRollout> Collector::dispatch(PolicyImpl& policy, int steps,
                                               int argmax_option_envs,
                                               std::vector<int>* local) {
   std::vector<SliceRollout> parts(slices_.size());
-  if (dispatcher_ == nullptr) {
+  if (dispatcher_ == nullptr || !dispatcher_->has_workers()) {
     for (int i = 0; i < slices(); ++i) local->push_back(i);
     return parts;
   }

@@ -67,6 +67,8 @@ class SliceWorker {
 class SliceDispatcher {
  public:
   virtual ~SliceDispatcher() = default;
+  // Whether run() would send anything now: jobs are not made without.
+  virtual bool has_workers() = 0;
   virtual std::vector<std::optional<SliceJobResult>> run(
       const std::vector<SliceJob>& jobs) = 0;
 };

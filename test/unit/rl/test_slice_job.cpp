@@ -29,6 +29,7 @@ class TestDispatcher : public SliceDispatcher {
  public:
   std::vector<int> lost, damaged;
   int runs = 0;
+  bool has_workers() override { return true; }
   std::vector<std::optional<SliceJobResult>> run(
       const std::vector<SliceJob>& jobs) override {
     std::vector<std::optional<SliceJobResult>> results(jobs.size());
