@@ -228,9 +228,10 @@ antpush:
   airl_option_temperature: 0
   # Absorbing states (f-alone's negative reward made an early fall pay) and
   # half the rollouts on the argmax option, as evaluated: 97 % success on
-  # 100 episodes on each of 3 seeds, against 90-93 % without them
-  # (bench/results/README.md, "AntPush: a longer budget, and absorbing
-  # states").
+  # 100 episodes on each of 3 seeds, against 90-93 % without them, before
+  # the rollout slices; with them, Table I's seeds 0 and 1 reached 89 % and
+  # 82 % (bench/results/README.md, "AntPush: a longer budget, and
+  # absorbing states").
   absorbing: true
   argmax_option_envs: 4
   # Compute-limited budget (614,400 steps; the reference: 2,000 iterations,
