@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "hairl/core/random.h"
+#include "hairl/core/text.h"
 #include "hairl/il/estep.h"
 #include "hairl/il/label_agreement.h"
 #include "hairl/io/checked_file.h"
@@ -175,10 +176,8 @@ std::unique_ptr<Trainer> Trainer::resume(const std::string& output_dir,
   } catch (const CheckpointError&) {
     throw;
   } catch (const std::exception& e) {
-    std::string what = e.what();
-    throw CheckpointError(
-        "trainer state '" + s->files.state +
-        "' cannot be resumed: " + what.substr(0, what.find('\n')));
+    throw CheckpointError("trainer state '" + s->files.state +
+                          "' cannot be resumed: " + first_line(e.what()));
   }
   s->log = std::make_unique<CsvLog>(s->files.metrics, progress_columns(),
                                     s->iteration);

@@ -5,15 +5,12 @@
 #include <sstream>
 
 #include "hairl/core/config.h"
+#include "hairl/core/text.h"
 
 namespace hairl {
 
 namespace {
 constexpr const char* kKind = "policy";
-
-std::string first_line(const std::string& text) {
-  return text.substr(0, text.find('\n'));
-}
 
 template <class T>
 T read_value(torch::serialize::InputArchive& archive, const std::string& path,

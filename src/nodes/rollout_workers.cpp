@@ -11,6 +11,8 @@
 #include <mutex>
 #include <thread>
 
+#include "hairl/core/text.h"
+
 namespace hairl {
 
 namespace {
@@ -79,6 +81,12 @@ std::string address_of(const std::string& service) {
 }
 }  // namespace
 
+void RosSliceDispatcher::Failures::mark(const std::string& service) {
+  const std::string now = address_of(service);
+  std::lock_guard<std::mutex> lock(mutex);
+  address[service] = now;
+}
+
 std::vector<std::string> RosSliceDispatcher::workers() {
   XmlRpc::XmlRpcValue args, result, payload;
   args[0] = ros::this_node::getName();
@@ -90,10 +98,7 @@ std::vector<std::string> RosSliceDispatcher::workers() {
   std::lock_guard<std::mutex> lock(failures_->mutex);
   for (int i = 0; i < services.size(); ++i) {
     const std::string name = services[i][0];
-    const size_t n = std::string(kService).size();
-    if (name.size() <= n || name.compare(name.size() - n, n, kService) != 0) {
-      continue;
-    }
+    if (name == kService || !ends_with(name, kService)) continue;
     const auto failed = failures_->address.find(name);
     if (failed != failures_->address.end()) {
       if (address_of(name) == failed->second) continue;
@@ -122,11 +127,7 @@ std::vector<std::optional<SliceJobResult>> RosSliceDispatcher::run(
                  mine = std::move(mine)] {
       for (const auto& [index, job] : mine) {
         std::optional<SliceJobResult> result = call(service, job);
-        if (!result) {
-          const std::string address = address_of(service);
-          std::lock_guard<std::mutex> lock(failures->mutex);
-          failures->address[service] = address;
-        }
+        if (!result) failures->mark(service);
         std::lock_guard<std::mutex> lock(round->mutex);
         if (!round->open || !result) break;  // its other slices: here
         round->results[index] = std::move(result);
@@ -155,9 +156,7 @@ std::vector<std::optional<SliceJobResult>> RosSliceDispatcher::run(
           "unfinished slices run here, and it gets no more until it "
           "registers again",
           name.c_str(), timeout_);
-      const std::string address = address_of(name);
-      std::lock_guard<std::mutex> failed(failures_->mutex);
-      failures_->address[name] = address;
+      failures_->mark(name);
     }
     lock.lock();
   }

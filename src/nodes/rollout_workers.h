@@ -32,6 +32,8 @@ class RosSliceDispatcher : public SliceDispatcher {
  private:
   // Shared with calls that outlive a round.
   struct Failures {
+    // Leaves `service` out while the master has it where it is now.
+    void mark(const std::string& service);
     std::mutex mutex;
     std::map<std::string, std::string> address;  // service -> its address
   };

@@ -11,14 +11,16 @@
 namespace hairl {
 
 namespace {
-int checked_slice_envs(int envs, int slice_envs) {
+// The number of slices; throws for fewer than one environment or one
+// environment per slice.
+int slice_count(int envs, int slice_envs) {
   if (envs < 1 || slice_envs < 1) {
     throw std::invalid_argument(
         "a collector needs at least 1 environment and 1 environment per "
         "slice; got " +
         std::to_string(envs) + " and " + std::to_string(slice_envs));
   }
-  return slice_envs;
+  return (envs + slice_envs - 1) / slice_envs;
 }
 }  // namespace
 
@@ -26,10 +28,7 @@ Collector::Collector(ModelPtr model, std::shared_ptr<const Task> task, int envs,
                      int slice_envs, uint64_t seed, int threads)
     : task_name_(task->name()),
       envs_(envs),
-      pool_(std::max(
-          1,
-          std::min(threads, (envs + checked_slice_envs(envs, slice_envs) - 1) /
-                                slice_envs))) {
+      pool_(std::max(1, std::min(threads, slice_count(envs, slice_envs)))) {
   for (int first = 0; first < envs; first += slice_envs) {
     slices_.push_back(std::make_unique<RolloutSlice>(
         model, task, first, std::min(slice_envs, envs - first), seed));

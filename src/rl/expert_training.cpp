@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "hairl/core/random.h"
+#include "hairl/core/text.h"
 #include "hairl/io/checked_file.h"
 #include "hairl/io/checkpoint.h"
 #include "hairl/io/metrics.h"
@@ -100,10 +101,8 @@ ExpertState load_state(const std::string& path, const ExpertConfig& config,
     state.best_return = figures[1].item<double>();
     return state;
   } catch (const std::exception& e) {
-    const std::string what = e.what();
-    throw CheckpointError(
-        "expert training state '" + path +
-        "' cannot be resumed: " + what.substr(0, what.find('\n')));
+    throw CheckpointError("expert training state '" + path +
+                          "' cannot be resumed: " + first_line(e.what()));
   }
 }
 }  // namespace

@@ -331,7 +331,6 @@ SliceRollout join_slices(const std::vector<SliceRollout>& slices) {
     int length;
   };
   std::vector<Ended> ended;
-  std::vector<torch::Tensor> last_values;
   for (const SliceRollout& s : slices) {
     if (s.rollout.steps != steps) {
       throw std::invalid_argument("join_slices: slices of " +
@@ -343,24 +342,17 @@ SliceRollout join_slices(const std::vector<SliceRollout>& slices) {
                        s.rollout.episode_returns[e],
                        s.rollout.episode_lengths[e]});
     }
-    last_values.push_back(s.rollout.last_value);
     first_env += s.rollout.envs;
   }
   r.envs = first_env;
   std::vector<torch::Tensor> raw;
   for (const SliceRollout& s : slices) raw.push_back(s.raw_observations);
   out.raw_observations = interleave(raw, steps);
-  for (torch::Tensor Rollout::*field :
-       {&Rollout::observations, &Rollout::prev_options, &Rollout::options,
-        &Rollout::options_sampled, &Rollout::actions, &Rollout::log_prob_high,
-        &Rollout::log_prob_low, &Rollout::value_high, &Rollout::value_low,
-        &Rollout::env_rewards, &Rollout::terminated, &Rollout::truncated,
-        &Rollout::truncation_value}) {
+  for (const RolloutTensor& t : rollout_tensors()) {
     std::vector<torch::Tensor> parts;
-    for (const SliceRollout& s : slices) parts.push_back(s.rollout.*field);
-    r.*field = interleave(parts, steps);
+    for (const SliceRollout& s : slices) parts.push_back(s.rollout.*t.field);
+    r.*t.field = t.per_step ? interleave(parts, steps) : torch::cat(parts);
   }
-  r.last_value = torch::cat(last_values);
   std::stable_sort(ended.begin(), ended.end(),
                    [](const Ended& a, const Ended& b) {
                      return a.step != b.step ? a.step < b.step : a.env < b.env;

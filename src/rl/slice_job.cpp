@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hairl/core/text.h"
 #include "hairl/io/checkpoint.h"
 #include "hairl/sim/task.h"
 
@@ -27,23 +28,6 @@ std::vector<int> to_ints(const torch::Tensor& t) {
                           c.data_ptr<int64_t>() + c.numel());
 }
 
-// The Rollout's tensors, by name, for the archive.
-std::vector<std::pair<const char*, torch::Tensor Rollout::*>> rollout_fields() {
-  return {{"observations", &Rollout::observations},
-          {"prev_options", &Rollout::prev_options},
-          {"options", &Rollout::options},
-          {"options_sampled", &Rollout::options_sampled},
-          {"actions", &Rollout::actions},
-          {"log_prob_high", &Rollout::log_prob_high},
-          {"log_prob_low", &Rollout::log_prob_low},
-          {"value_high", &Rollout::value_high},
-          {"value_low", &Rollout::value_low},
-          {"env_rewards", &Rollout::env_rewards},
-          {"terminated", &Rollout::terminated},
-          {"truncated", &Rollout::truncated},
-          {"truncation_value", &Rollout::truncation_value},
-          {"last_value", &Rollout::last_value}};
-}
 }  // namespace
 
 std::string slice_state_bytes(const RolloutSlice& slice) {
@@ -60,11 +44,10 @@ void load_slice_state(RolloutSlice& slice, const std::string& bytes) {
   } catch (const std::invalid_argument&) {
     throw;
   } catch (const std::exception& e) {
-    throw std::invalid_argument(
-        "the state of the slice from environment " +
-        std::to_string(slice.first_env()) + " is damaged or not for it (" +
-        std::string(e.what()).substr(0, std::string(e.what()).find('\n')) +
-        ")");
+    throw std::invalid_argument("the state of the slice from environment " +
+                                std::to_string(slice.first_env()) +
+                                " is damaged or not for it (" +
+                                first_line(e.what()) + ")");
   }
 }
 
@@ -72,8 +55,8 @@ std::string encode_slice_rollout(const SliceRollout& s) {
   const Rollout& r = s.rollout;
   torch::serialize::OutputArchive archive;
   archive.write("shape", ints({r.steps, r.envs}));
-  for (const auto& [name, field] : rollout_fields()) {
-    archive.write(name, r.*field);
+  for (const RolloutTensor& t : rollout_tensors()) {
+    archive.write(t.name, r.*t.field);
   }
   archive.write("raw_observations", s.raw_observations);
   archive.write(
@@ -100,8 +83,8 @@ SliceRollout decode_slice_rollout(const std::string& bytes) {
     if (dims.size() != 2) throw std::invalid_argument("no shape");
     r.steps = dims[0];
     r.envs = dims[1];
-    for (const auto& [name, field] : rollout_fields()) {
-      archive.read(name, r.*field);
+    for (const RolloutTensor& t : rollout_tensors()) {
+      archive.read(t.name, r.*t.field);
     }
     archive.read("raw_observations", s.raw_observations);
     archive.read("episode_returns", returns);
@@ -115,17 +98,15 @@ SliceRollout decode_slice_rollout(const std::string& bytes) {
     s.episode_end_step = to_ints(end_step);
     s.episode_env = to_ints(env);
   } catch (const std::exception& e) {
-    throw std::invalid_argument(
-        "a slice's rollout is damaged (" +
-        std::string(e.what()).substr(0, std::string(e.what()).find('\n')) +
-        ")");
+    throw std::invalid_argument("a slice's rollout is damaged (" +
+                                first_line(e.what()) + ")");
   }
   const int64_t rows = static_cast<int64_t>(r.steps) * r.envs;
-  for (const auto& [name, field] : rollout_fields()) {
-    const int64_t expected = field == &Rollout::last_value ? r.envs : rows;
-    if ((r.*field).dim() < 1 || (r.*field).size(0) != expected) {
-      throw std::invalid_argument(std::string("a slice's rollout has ") + name +
-                                  " of the wrong size");
+  for (const RolloutTensor& t : rollout_tensors()) {
+    const torch::Tensor& tensor = r.*t.field;
+    if (tensor.dim() < 1 || tensor.size(0) != (t.per_step ? rows : r.envs)) {
+      throw std::invalid_argument(std::string("a slice's rollout has ") +
+                                  t.name + " of the wrong size");
     }
   }
   if (r.episode_lengths.size() != r.episode_returns.size() ||

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "hairl/core/text.h"
 #include "hairl/ros/demo_bag.h"
 #include "hairl/sim/model.h"
 #include "hairl/sim/task.h"
@@ -75,10 +76,9 @@ int main(int argc, char** argv) {
       value = torch::pickle_load(bytes);
     } catch (const c10::Error& e) {
       // LibTorch's message goes on with a C++ backtrace: its first line.
-      const std::string what = e.what_without_backtrace();
       throw std::invalid_argument(
           "'" + input + "' is not a torch.save pickle LibTorch can read (" +
-          what.substr(0, what.find('\n')) + ")");
+          hairl::first_line(e.what_without_backtrace()) + ")");
     }
     if (!value.isList()) {
       throw std::invalid_argument("'" + input +

@@ -9,28 +9,18 @@
 
 #include <atomic>
 #include <fstream>
-#include <mutex>
-#include <sstream>
 
 #include "../command.h"
+#include "../metrics_rows.h"
 #include "ros_test_helpers.h"
 
 namespace {
 
+using hairl::test::metrics_without_times;
 using hairl::test::run_command;
 using hairl::test::wait_for;
 
 std::string root, demos, config;
-
-// metrics.csv without its time columns.
-std::string metrics_without_times(const std::string& run) {
-  const hairl::test::CommandResult r = run_command(
-      "python3 -c \"import csv,sys; rows=list(csv.reader(open('" + run +
-      "/metrics.csv'))); keep=[i for i,n in enumerate(rows[0]) if n not in "
-      "('seconds','steps_per_second') and not n.startswith('time_')]; "
-      "[print(','.join(r[i] for i in keep)) for r in rows]\"");
-  return r.output;
-}
 
 std::string in_process(const std::string& run, int iterations) {
   const hairl::test::CommandResult r = run_command(

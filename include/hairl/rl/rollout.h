@@ -35,4 +35,31 @@ struct Rollout {
   std::vector<int> episode_lengths;
 };
 
+// The Rollout's tensors by name, for whatever walks all of them (joining
+// slices, encoding a worker's result, comparing rollouts): per_step ones
+// have a row per step and environment, the others one per environment.
+struct RolloutTensor {
+  const char* name;
+  torch::Tensor Rollout::*field;
+  bool per_step;
+};
+inline const std::vector<RolloutTensor>& rollout_tensors() {
+  static const std::vector<RolloutTensor> tensors = {
+      {"observations", &Rollout::observations, true},
+      {"prev_options", &Rollout::prev_options, true},
+      {"options", &Rollout::options, true},
+      {"options_sampled", &Rollout::options_sampled, true},
+      {"actions", &Rollout::actions, true},
+      {"log_prob_high", &Rollout::log_prob_high, true},
+      {"log_prob_low", &Rollout::log_prob_low, true},
+      {"value_high", &Rollout::value_high, true},
+      {"value_low", &Rollout::value_low, true},
+      {"env_rewards", &Rollout::env_rewards, true},
+      {"terminated", &Rollout::terminated, true},
+      {"truncated", &Rollout::truncated, true},
+      {"truncation_value", &Rollout::truncation_value, true},
+      {"last_value", &Rollout::last_value, false}};
+  return tensors;
+}
+
 }  // namespace hairl

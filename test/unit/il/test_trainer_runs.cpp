@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../../metrics_rows.h"
 #include "hairl/il/label_agreement.h"
 #include "hairl/il/trainer.h"
 #include "hairl/io/checked_file.h"
@@ -20,21 +21,7 @@
 namespace hairl {
 namespace {
 
-// A run's metrics rows but for the wall-clock columns (seconds,
-// steps_per_second and the phase times from column 22 on).
-std::string metrics_without_times(const std::string& run) {
-  std::string out;
-  std::istringstream lines(read_all(run + "/metrics.csv"));
-  for (std::string line; std::getline(lines, line);) {
-    std::istringstream cells(line);
-    std::string cell;
-    for (int column = 0; std::getline(cells, cell, ','); ++column) {
-      if (column != 2 && column != 3 && column < 22) out += cell + ",";
-    }
-    out += "\n";
-  }
-  return out;
-}
+using test::metrics_without_times;
 
 TEST(Trainer, ResumesAKilledRunToTheSameResult) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);

@@ -10,6 +10,7 @@
 #include "hairl/rl/gae.h"
 #include "hairl/rl/ppo.h"
 #include "hairl/rl/reward_scaler.h"
+#include "rollout_fixtures.h"
 
 namespace hairl {
 namespace {
@@ -136,19 +137,6 @@ TEST(Collector, ArgmaxOptionEnvsTakeTheArgmaxAndTheHighLevelSkipsThem) {
   EXPECT_TRUE(low_moved);
 }
 
-void expect_same_rollouts(const Rollout& a, const Rollout& b) {
-  for (torch::Tensor Rollout::*field :
-       {&Rollout::observations, &Rollout::prev_options, &Rollout::options,
-        &Rollout::options_sampled, &Rollout::actions, &Rollout::log_prob_high,
-        &Rollout::log_prob_low, &Rollout::value_high, &Rollout::value_low,
-        &Rollout::env_rewards, &Rollout::terminated, &Rollout::truncated,
-        &Rollout::truncation_value, &Rollout::last_value}) {
-    EXPECT_TRUE((a.*field).equal(b.*field));
-  }
-  EXPECT_EQ(a.episode_returns, b.episode_returns);
-  EXPECT_EQ(a.episode_lengths, b.episode_lengths);
-}
-
 // Five environments in slices of 2, 2 and 1: any thread count gives the same
 // rollouts and normaliser, the slices run side by side.
 TEST(Collector, GivesTheSameRolloutsWithAnyThreadCount) {
@@ -166,7 +154,7 @@ TEST(Collector, GivesTheSameRolloutsWithAnyThreadCount) {
   }
   for (size_t i = 1; i < rollouts.size(); ++i) {
     SCOPED_TRACE("thread count " + std::to_string(i));
-    expect_same_rollouts(rollouts[0], rollouts[i]);
+    test::expect_same_rollouts(rollouts[0], rollouts[i]);
     EXPECT_TRUE(normalized[0].equal(normalized[i]));
   }
   // The horizon is 50: every environment's second episode ended in it.
@@ -198,7 +186,7 @@ TEST(Collector, UpdatesTheNormaliserAfterTheRollout) {
     Collector collector(f.model, f.task, 2, 1, 3);
     rollouts.push_back(collector.collect(*policies.back(), 20, update, true));
   }
-  expect_same_rollouts(rollouts[0], rollouts[1]);
+  test::expect_same_rollouts(rollouts[0], rollouts[1]);
   const torch::Tensor probe = torch::tensor({{0.5f, -0.25f}});
   EXPECT_FALSE(
       policies[0]->normalize(probe).equal(policies[1]->normalize(probe)));
@@ -227,7 +215,8 @@ TEST(Collector, ResumesFromItsStateAndRefusesAnotherSlicing) {
   Collector second(f.model, f.task, 3, 2, 99);
   torch::serialize::InputArchive in = archive();
   second.load(in);
-  expect_same_rollouts(expected, second.collect(*policy, 30, false, true));
+  test::expect_same_rollouts(expected,
+                             second.collect(*policy, 30, false, true));
 
   Collector other(f.model, f.task, 3, 1, 5);
   torch::serialize::InputArchive again = archive();

@@ -9,6 +9,7 @@
 #include "hairl/io/checkpoint.h"
 #include "hairl/rl/collector.h"
 #include "hairl/rl/slice_job.h"
+#include "rollout_fixtures.h"
 
 namespace hairl {
 namespace {
@@ -48,19 +49,6 @@ class TestDispatcher : public SliceDispatcher {
   SliceWorker worker_{HAIRL_MODEL_DIR};
 };
 
-void expect_same(const Rollout& a, const Rollout& b) {
-  for (torch::Tensor Rollout::*field :
-       {&Rollout::observations, &Rollout::prev_options, &Rollout::options,
-        &Rollout::actions, &Rollout::log_prob_high, &Rollout::log_prob_low,
-        &Rollout::value_high, &Rollout::env_rewards, &Rollout::terminated,
-        &Rollout::truncated, &Rollout::truncation_value,
-        &Rollout::last_value}) {
-    EXPECT_TRUE((a.*field).equal(b.*field));
-  }
-  EXPECT_EQ(a.episode_returns, b.episode_returns);
-  EXPECT_EQ(a.episode_lengths, b.episode_lengths);
-}
-
 TEST(SliceJob, WorkersGiveTheInProcessRolloutEvenWhenSomeFail) {
   const test::TaskFixture f = test::load_task("hopper");
   Policy here = small_hopper_policy(), there = small_hopper_policy();
@@ -76,7 +64,7 @@ TEST(SliceJob, WorkersGiveTheInProcessRolloutEvenWhenSomeFail) {
         iteration == 1 ? std::vector<int>{2} : std::vector<int>{};
     const Rollout a = in_process.collect(*here, 120, true, true, 3);
     const Rollout b = dispatched.collect(*there, 120, true, true, 3);
-    expect_same(a, b);
+    test::expect_same_rollouts(a, b);
   }
   EXPECT_EQ(dispatcher.runs, 3 + 2 + 3);
   // The normalisers took in the same observations.
