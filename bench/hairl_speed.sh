@@ -5,8 +5,8 @@
 # demos, alone on the machine; then the time per iteration split by phase
 # (rollout, E-step, discriminator, posterior, PPO, evaluation), env
 # steps/s, the projected time of the paper's 2,000 iterations x 4,096 steps
-# (target: <= 60 minutes), and each count's speed-up over the first, in one
-# run (this VM is noisy: compare ratios, not absolute times). The VM's cores
+# (target: <= 30 minutes with 2 threads), and each count's speed-up over the
+# first, in one run (this VM is noisy: compare ratios, not absolute times). The VM's cores
 # are not always there: before and after the runs, two busy processes are
 # timed against one ("cores available": 2.0 when both cores are), so a
 # thread ratio can be read against what the machine gave. Appends to
@@ -53,7 +53,7 @@ for threads in sys.argv[4:]:
             f"{threads} thread(s): {per_iteration:.3f} s/iteration "
             f"({float(rows[-1]['steps_per_second']):.0f} env steps/s) = "
             + ", ".join(f"{p} {mean[p]:.3f}" for p in phases)
-            + f"; 2,000 iterations: {2000 * per_iteration / 60:.1f} min (target <= 60)")
+            + f"; 2,000 iterations: {2000 * per_iteration / 60:.1f} min (target <= 30 with 2 threads)")
     if first is None:
         first = (per_iteration, mean["rollout"])
     else:

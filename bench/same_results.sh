@@ -10,7 +10,8 @@
 #
 # Runs hairl_train for every algo (Hopper, seed 0, the shipped demos,
 # ITERATIONS, default 150: every phase runs many times) and train_expert
-# (Hopper, seed 0, EXPERT_STEPS, default 204,800), one thread each. record
+# (Hopper, seed 0, EXPERT_STEPS, default 204,800), THREADS (default 1) each
+# (results do not depend on it, so any count compares). record
 # keeps, per run, its metrics rows without the time columns and the sha256 of
 # every checkpoint but state.pt (which holds the seconds spent); compare runs
 # the same commands into a fresh folder and names each run that differs.
@@ -41,12 +42,12 @@ run_all() {  # into $1
   for algo in $algos; do
     "$ws/devel/bin/hairl_train" "$repo/config/hairl.yaml" "$out/$algo" \
       --demos "$repo/data/demos/hopper.bag" --task hopper --algo "$algo" \
-      --seed 0 --threads 1 --iterations "${ITERATIONS:-150}" > "$out/$algo.log" 2>&1 &
+      --seed 0 --threads "${THREADS:-1}" --iterations "${ITERATIONS:-150}" > "$out/$algo.log" 2>&1 &
     # Two at a time on the 2 cores.
     [ "$(jobs -r | wc -l)" -lt 2 ] || wait -n
   done
   "$ws/devel/bin/train_expert" "$repo/config/expert_hopper.yaml" "$out/expert" \
-    --seed 0 --threads 1 --steps "${EXPERT_STEPS:-204800}" > "$out/expert.log" 2>&1 &
+    --seed 0 --threads "${THREADS:-1}" --steps "${EXPERT_STEPS:-204800}" > "$out/expert.log" 2>&1 &
   wait
 }
 

@@ -15,13 +15,16 @@
 #   bash bench/table1.sh                          # everything
 #   TASKS=hopper ALGOS=hairl SEEDS="0 1 2" bash bench/table1.sh
 #   ITERATIONS=50 bash bench/table1.sh            # a quick look
+#   HAIRL_TRAIN=/elsewhere/hairl_train bash bench/table1.sh  # another build
+#     (a copy of the binary and its libhairl_*.so on LD_LIBRARY_PATH keeps
+#     long runs going while the workspace is rebuilt)
 set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
 out="$repo/bench/results/table1"
 csv="$repo/bench/results/table1.csv"
 mkdir -p "$out"
 [ -f "$csv" ] || echo "task,demos,algo,seed,iterations,env_steps,seconds,demo_return,final_mean,final_std,final_min,final_max,best_eval_return,final_success_rate,final_option_agreement" > "$csv"
-tool="$ws/devel/bin/hairl_train"
+tool="${HAIRL_TRAIN:-$ws/devel/bin/hairl_train}"
 declare -A demo_steps=([hopper]=1000 [walker2d]=5000 [antpush]=10000)
 
 # One run: NAME TASK ALGO SEED DEMO_BAG.

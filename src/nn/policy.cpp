@@ -248,21 +248,43 @@ PolicyAction act(PolicyImpl& policy, const torch::Tensor& normalized,
   return out;
 }
 
-PolicyEvaluation evaluate(PolicyImpl& policy, const torch::Tensor& normalized,
-                          const torch::Tensor& prev_option,
-                          const torch::Tensor& option,
-                          const torch::Tensor& action) {
+PolicyEvaluation evaluate_high_level(PolicyImpl& policy,
+                                     const torch::Tensor& normalized,
+                                     const torch::Tensor& prev_option,
+                                     const torch::Tensor& option) {
   PolicyEvaluation out;
   const torch::Tensor log_probs =
       torch::log_softmax(policy.option_logits(normalized, prev_option), -1);
   out.option_probs = log_probs.exp();
   out.log_prob_high = log_probs.gather(-1, option.unsqueeze(-1)).squeeze(-1);
   out.entropy_high = -(out.option_probs * log_probs).sum(-1);
+  return out;
+}
+
+PolicyEvaluation evaluate_low_level(PolicyImpl& policy,
+                                    const torch::Tensor& normalized,
+                                    const torch::Tensor& option,
+                                    const torch::Tensor& action) {
+  PolicyEvaluation out;
   const GaussianParams gaussian =
       policy.action_distribution(normalized, option);
   out.log_prob_low = gaussian_log_prob(gaussian, action);
   out.entropy_low = gaussian_entropy(gaussian);
   out.option_values = policy.option_values(normalized);
+  return out;
+}
+
+PolicyEvaluation evaluate(PolicyImpl& policy, const torch::Tensor& normalized,
+                          const torch::Tensor& prev_option,
+                          const torch::Tensor& option,
+                          const torch::Tensor& action) {
+  PolicyEvaluation out =
+      evaluate_high_level(policy, normalized, prev_option, option);
+  const PolicyEvaluation low =
+      evaluate_low_level(policy, normalized, option, action);
+  out.log_prob_low = low.log_prob_low;
+  out.entropy_low = low.entropy_low;
+  out.option_values = low.option_values;
   return out;
 }
 

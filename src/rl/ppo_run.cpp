@@ -23,7 +23,7 @@ PpoRun::PpoRun(const std::string& task_name, const std::string& model_dir,
       derive_seed(seed, seed_stream::kEnvironments), threads);
   policy = make_policy(collector->observation_size(), collector->action_size(),
                        policy_config);
-  ppo = std::make_unique<Ppo>(policy, ppo_config);
+  ppo = std::make_unique<Ppo>(policy, ppo_config, threads);
   scaler = std::make_unique<RewardScaler>(ppo_config.envs, ppo_config.gamma);
 }
 

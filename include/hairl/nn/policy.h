@@ -208,6 +208,17 @@ PolicyEvaluation evaluate(PolicyImpl& policy, const torch::Tensor& normalized,
                           const torch::Tensor& prev_option,
                           const torch::Tensor& option,
                           const torch::Tensor& action);
+// evaluate()'s two halves, which share no parameter: the high level's
+// (log_prob_high, entropy_high, option_probs) and the low level's with the
+// critic's (log_prob_low, entropy_low, option_values).
+PolicyEvaluation evaluate_high_level(PolicyImpl& policy,
+                                     const torch::Tensor& normalized,
+                                     const torch::Tensor& prev_option,
+                                     const torch::Tensor& option);
+PolicyEvaluation evaluate_low_level(PolicyImpl& policy,
+                                    const torch::Tensor& normalized,
+                                    const torch::Tensor& option,
+                                    const torch::Tensor& action);
 
 // log N(action; mean, exp(log_std)) summed over action dimensions.
 torch::Tensor gaussian_log_prob(const GaussianParams& params,

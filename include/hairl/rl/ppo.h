@@ -21,6 +21,8 @@ class OutputArchive;
 
 namespace hairl {
 
+class ThreadPool;
+
 // The learning rates over a run: linear, to 0 at the last iteration, or
 // constant.
 enum class LrSchedule { kLinear, kConstant };
@@ -92,7 +94,9 @@ struct PpoStats {
 
 class Ppo {
  public:
-  Ppo(Policy policy, PpoConfig config);
+  // The high level's update runs beside the low level's and the critic's
+  // on up to 2 of `threads` (the same result on any number).
+  Ppo(Policy policy, PpoConfig config, int threads = 1);
   ~Ppo();
 
   // One update on `rollout` whose learning rewards are `rewards` (T*B:
@@ -114,6 +118,7 @@ class Ppo {
   Policy policy_;
   PpoConfig config_;
   std::unique_ptr<Optimizers> optimizers_;
+  std::unique_ptr<ThreadPool> threads_;
 };
 
 }  // namespace hairl

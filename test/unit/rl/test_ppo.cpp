@@ -229,6 +229,48 @@ TEST(Collector, ResumesFromItsStateAndRefusesAnotherSlicing) {
   }
 }
 
+// The high level's update runs beside the low level's and the critic's: any
+// thread count gives the same weights and statistics, with some options
+// argmax (rows the high level leaves out) and with an early stop on the KL.
+TEST(Ppo, GivesTheSameUpdateWithAnyThreadCount) {
+  auto f = test::point_reach();
+  for (double target_kl : {0.0, 1e-9}) {
+    std::vector<std::vector<torch::Tensor>> weights;
+    std::vector<PpoStats> stats;
+    for (int threads : {1, 2, 4}) {
+      torch::manual_seed(0);
+      Policy policy = small_point_policy(3);
+      Collector collector(f.model, f.task, 4, 2, 1);
+      const Rollout r = collector.collect(*policy, 60, true, true, 2);
+      PpoConfig config;
+      config.minibatch = 50;
+      config.epochs = 3;
+      config.target_kl = target_kl;
+      Ppo ppo(policy, config, threads);
+      at::Generator generator = at::detail::createCPUGenerator(5);
+      stats.push_back(ppo.update(r, r.env_rewards, 0.0, generator));
+      weights.emplace_back();
+      for (const auto& t : policy->parameters())
+        weights.back().push_back(t.detach().clone());
+    }
+    EXPECT_EQ(stats[0].epochs_run, target_kl > 0 ? 1 : 3);
+    for (size_t i = 1; i < weights.size(); ++i) {
+      SCOPED_TRACE("run " + std::to_string(i) + ", target_kl " +
+                   std::to_string(target_kl));
+      for (size_t k = 0; k < weights[0].size(); ++k)
+        EXPECT_TRUE(weights[0][k].equal(weights[i][k])) << "tensor " << k;
+      EXPECT_EQ(stats[0].epochs_run, stats[i].epochs_run);
+      for (auto field :
+           {&PpoStats::loss_high, &PpoStats::loss_low, &PpoStats::loss_value,
+            &PpoStats::entropy_high, &PpoStats::entropy_low,
+            &PpoStats::approx_kl, &PpoStats::clip_fraction,
+            &PpoStats::explained_variance}) {
+        EXPECT_EQ(stats[0].*field, stats[i].*field);
+      }
+    }
+  }
+}
+
 // Trains on the point task; returns the deterministic evaluation return.
 double train_point(PolicyKind kind, uint64_t seed, int iterations,
                    double* before = nullptr) {

@@ -1,0 +1,16 @@
+task: antpush
+algo: bc
+seed: 0
+iterations: 150
+env_steps: 0
+seconds: 309.6909538
+demo_steps: 10180
+demo_return: 113.4194366
+best_eval_return: 97.65566578
+final_episodes: 20
+final_mean: 92.23590143
+final_std: 44.330671
+final_min: -14.60323242
+final_max: 119.6932653
+final_success_rate: 0.85
+policy: /work/main/bench/results/table1/antpush_bc_s0/policy.pt

@@ -1,0 +1,16 @@
+task: antpush
+algo: bc
+seed: 1
+iterations: 150
+env_steps: 0
+seconds: 324.1592374
+demo_steps: 10264
+demo_return: 113.8111145
+best_eval_return: 98.06522883
+final_episodes: 20
+final_mean: 106.4093522
+final_std: 28.13496119
+final_min: -15.22164195
+final_max: 118.3551024
+final_success_rate: 0.95
+policy: /work/main/bench/results/table1/antpush_bc_s1/policy.pt

@@ -1,0 +1,16 @@
+task: antpush
+algo: bc
+seed: 2
+iterations: 150
+env_steps: 0
+seconds: 291.4219597
+demo_steps: 10150
+demo_return: 113.9048859
+best_eval_return: 114.9452901
+final_episodes: 20
+final_mean: 102.5843134
+final_std: 35.66005894
+final_min: -4.939524728
+final_max: 118.9529979
+final_success_rate: 0.9
+policy: /work/main/bench/results/table1/antpush_bc_s2/policy.pt
