@@ -149,7 +149,7 @@ eval_every: 5             # iterations between evaluations (reference 5)
 eval_episodes: 8          # deterministic episodes per evaluation (reference 8)
 final_episodes: 20        # deterministic episodes of the final evaluation (result.yaml); more than 8 for a steadier figure
 checkpoint_every: 10      # iterations between resumable checkpoints
-threads: auto             # threads rolling out the environment slices (ppo.slice_envs): auto (every core) or N; results do not depend on it (updates stay on one thread: nn/threads.h)
+threads: auto             # auto (every core) or N: the rollout slices (ppo.slice_envs) side by side, PPO's two levels side by side, the posterior beside PPO; results do not depend on it (each update stays on one LibTorch thread: nn/threads.h)
 
 policy:                   # the SA hierarchical policy (nn/option_policy.h)
   options: 4              # N

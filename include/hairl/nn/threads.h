@@ -10,7 +10,9 @@ namespace hairl {
 // Batch-1 inference gains nothing from more than one thread.
 //
 // Training runs keep LibTorch and OpenBLAS at one thread whatever their
-// `threads` setting, which goes to the rollout slices (Collector): threaded
+// `threads` setting, which runs whole computations side by side instead
+// (the rollout slices in Collector, PPO's two levels, the posterior beside
+// PPO), each in its serial order: threaded
 // reductions change the last bits of the updates (measured on a 4-iteration
 // H-AIRL run, 2 threads against 1: a loss 4e-7 apart after the first
 // update, an evaluation return 2e-8 apart after four), so a seed would no
