@@ -25,7 +25,6 @@
 namespace hairl {
 
 namespace {
-constexpr uint64_t kDemoStream = 2;  // derive_seed(seed, stream): demo order
 // Hard-EM rounds that label by the nearest option mean (see estep.h).
 constexpr int kNearestMeanRounds = 10;
 
@@ -119,7 +118,7 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
         ", " + std::to_string(collector.action_size()) + ")");
   }
   s.demos = select_demos(demos, config.demo_steps,
-                         derive_seed(config.seed, kDemoStream),
+                         derive_seed(config.seed, seed_stream::kDemos),
                          s.algo.hierarchical ? s.options() : 0,
                          config.demo_labels == DemoLabels::kCheck, *s.limits);
   // Behaviour cloning starts from the demos' statistics (pure BC never

@@ -23,6 +23,7 @@ class Task;
 // The random streams of a run seeded s: derive_seed(s, stream).
 namespace seed_stream {
 constexpr uint64_t kEnvironments = 1;
+constexpr uint64_t kDemos = 2;  // which demo episodes, in which order
 // Periodic evaluation, which picks the best checkpoint, and the final
 // report, on seeds apart from each other's and from training's, so the
 // checkpoint choice does not flatter the report.

@@ -3,11 +3,9 @@
 #include <torch/torch.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <vector>
 
+#include "../../metrics_rows.h"
 #include "../nn/policy_fixtures.h"
 #include "../test_helpers.h"
 #include "hairl/io/checkpoint.h"
@@ -15,26 +13,6 @@
 
 namespace hairl {
 namespace {
-
-// A small flat policy, quick to train.
-std::vector<std::string> rows_without_time(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    // Drop the seconds and steps_per_second columns (3rd and 4th).
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    std::string kept;
-    for (size_t i = 0; i < cells.size(); ++i) {
-      if (i != 2 && i != 3) kept += cells[i] + ",";
-    }
-    rows.push_back(kept);
-  }
-  return rows;
-}
 
 TEST(ExpertTraining, AStoppedRunResumesBitForBit) {
   ExpertConfig config;
@@ -65,8 +43,8 @@ TEST(ExpertTraining, AStoppedRunResumesBitForBit) {
   }
   torch::randn({100});
   train_expert(config, HAIRL_MODEL_DIR, stopped, nullptr);
-  EXPECT_EQ(rows_without_time(straight + "/metrics.csv"),
-            rows_without_time(stopped + "/metrics.csv"));
+  EXPECT_EQ(test::metrics_without_times(straight),
+            test::metrics_without_times(stopped));
   const PolicyCheckpoint a = load_policy(straight + "/last.pt");
   const PolicyCheckpoint b = load_policy(stopped + "/last.pt");
   const auto pa = a.policy->parameters(), pb = b.policy->parameters();

@@ -1,0 +1,16 @@
+task: antpush
+algo: gail
+seed: 0
+iterations: 150
+env_steps: 614400
+seconds: 840.9098702
+demo_steps: 10180
+demo_return: 113.4194366
+best_eval_return: 112.2728057
+final_episodes: 20
+final_mean: 104.5830944
+final_std: 29.88892527
+final_min: -20.18368974
+final_max: 119.8045601
+final_success_rate: 0.95
+policy: /work/main/bench/results/table1/antpush_gail_s0/policy.pt
