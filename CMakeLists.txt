@@ -70,6 +70,7 @@ add_library(hairl_learning
   src/io/checkpoint.cpp
   src/io/learning_curve.cpp
   src/io/metrics.cpp
+  src/io/run_record.cpp
   src/il/adversarial_reward.cpp
   src/il/behaviour_cloning.cpp
   src/il/demo_batch.cpp

@@ -15,7 +15,6 @@
 #include "hairl/il/label_agreement.h"
 #include "hairl/io/checked_file.h"
 #include "hairl/io/checkpoint.h"
-#include "hairl/io/learning_curve.h"
 #include "hairl/nn/threads.h"
 #include "hairl/rl/reward_scaler.h"
 #include "hairl/rl/segments.h"
@@ -143,7 +142,8 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
 
   std::filesystem::create_directories(output_dir);
   std::filesystem::remove(s.files.metrics);  // a fresh run's own log
-  s.log = std::make_unique<CsvLog>(s.files.metrics, progress_columns());
+  s.record = std::make_unique<RunRecord>(s.files.metrics, s.files.curve,
+                                         s.files.result, progress_columns());
   write_file_atomically(s.files.config, trainer_config_to_yaml(s.config));
 }
 
@@ -178,8 +178,9 @@ std::unique_ptr<Trainer> Trainer::resume(const std::string& output_dir,
     throw CheckpointError("trainer state '" + s->files.state +
                           "' cannot be resumed: " + first_line(e.what()));
   }
-  s->log = std::make_unique<CsvLog>(s->files.metrics, progress_columns(),
-                                    s->iteration);
+  s->record = std::make_unique<RunRecord>(s->files.metrics, s->files.curve,
+                                          s->files.result, progress_columns(),
+                                          s->iteration);
   return std::unique_ptr<Trainer>(new Trainer(std::move(s)));
 }
 
@@ -247,7 +248,7 @@ Trainer::Report Trainer::report(int episodes) const {
     }
   }
   out << "\npolicy: " << s.files.policy << "\n";
-  write_file_atomically(s.files.result, out.str());
+  s.record->write_result(out.str());
   return report;
 }
 
@@ -446,7 +447,7 @@ TrainerProgress Trainer::iterate() {
   s.seconds += since(start);
   p.seconds = s.seconds;
   p.steps_per_second = s.env_steps / std::max(1e-9, s.seconds);
-  s.log->row(progress_row(p));
+  s.record->row(progress_row(p));
   if (s.iteration % s.config.checkpoint_every == 0 || done()) checkpoint();
   return p;
 }
@@ -455,11 +456,9 @@ void Trainer::checkpoint() {
   State& s = *s_;
   s.save_state();
   save_policy(s.files.policy, s.config.task, *s.policy(), s.env_steps);
-  std::string error;
-  plot_learning_curve(s.files.metrics, s.files.curve,
-                      s.config.algo + " on " + s.config.task + ", seed " +
-                          std::to_string(s.config.seed),
-                      s.demos.mean_return, &error);
+  s.record->plot(s.config.algo + " on " + s.config.task + ", seed " +
+                     std::to_string(s.config.seed),
+                 s.demos.mean_return);
 }
 
 void run_training(Trainer& trainer, const std::atomic<bool>& stop,

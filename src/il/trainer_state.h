@@ -13,7 +13,7 @@
 #include "hairl/il/behaviour_cloning.h"
 #include "hairl/il/demo_batch.h"
 #include "hairl/il/trainer.h"
-#include "hairl/io/metrics.h"
+#include "hairl/io/run_record.h"
 #include "hairl/nn/posterior.h"
 #include "hairl/rl/collector.h"
 #include "hairl/rl/ppo_run.h"
@@ -48,8 +48,8 @@ struct Trainer::State {
   // seeded by the run's seed, stands after the networks' initialisation.
   at::Generator generator;
   std::unique_ptr<PeriodicEvaluation> evaluation;
-  std::unique_ptr<CsvLog> log;
-  DemoBatch demos;  // the training demos
+  std::unique_ptr<RunRecord> record;  // metrics.csv, curve.png, result.yaml
+  DemoBatch demos;                    // the training demos
   // Updates that share no parameter, side by side (PPO and the posterior).
   std::unique_ptr<ThreadPool> update_threads;
 

@@ -12,7 +12,7 @@
 #include "hairl/core/text.h"
 #include "hairl/io/checked_file.h"
 #include "hairl/io/checkpoint.h"
-#include "hairl/io/metrics.h"
+#include "hairl/io/run_record.h"
 #include "hairl/nn/threads.h"
 #include "hairl/rl/collector.h"
 #include "hairl/rl/ppo_run.h"
@@ -23,6 +23,52 @@ namespace hairl {
 
 namespace {
 constexpr const char* kStateKind = "expert";
+
+// metrics.csv's columns, defined once: X(column, its value for progress p).
+#define HAIRL_EXPERT_RECORD(X)                      \
+  X(iteration, double(p.iteration))                 \
+  X(env_steps, double(p.env_steps))                 \
+  X(seconds, p.seconds)                             \
+  X(steps_per_second, p.steps_per_second)           \
+  X(train_return, p.train_return)                   \
+  X(eval_return, p.evaluated ? p.eval_return : NAN) \
+  X(eval_std, p.evaluated ? p.eval_std : NAN)       \
+  X(loss_low, p.ppo.loss_low)                       \
+  X(loss_value, p.ppo.loss_value)                   \
+  X(entropy_low, p.ppo.entropy_low)                 \
+  X(approx_kl, p.ppo.approx_kl)                     \
+  X(clip_fraction, p.ppo.clip_fraction)             \
+  X(explained_variance, p.ppo.explained_variance)
+
+std::vector<std::string> expert_columns() {
+#define HAIRL_COLUMN(name, value) #name,
+  return {HAIRL_EXPERT_RECORD(HAIRL_COLUMN)};
+#undef HAIRL_COLUMN
+}
+
+std::vector<double> expert_row(const ExpertProgress& p) {
+#define HAIRL_VALUE(name, value) value,
+  return {HAIRL_EXPERT_RECORD(HAIRL_VALUE)};
+#undef HAIRL_VALUE
+}
+#undef HAIRL_EXPERT_RECORD
+
+// result.yaml: the run and its best checkpoint on fresh episodes.
+std::string result_yaml(const ExpertConfig& config,
+                        const ExpertResult& result) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "task: " << config.task << "\nseed: " << config.seed
+      << "\nenv_steps: " << result.env_steps << "\nseconds: " << result.seconds
+      << "\nsteps_per_second: " << result.env_steps / result.seconds
+      << "\ncheckpoint: " << result.checkpoint
+      << "\neval_episodes: " << result.final_eval.returns.size()
+      << "\neval_mean: " << result.final_eval.mean()
+      << "\neval_std: " << result.final_eval.std()
+      << "\neval_min: " << result.final_eval.min()
+      << "\neval_max: " << result.final_eval.max() << "\n";
+  return out.str();
+}
 constexpr uint32_t kStateVersion = 2;
 
 // What a stopped run needs to go on bit for bit (written after every
@@ -159,12 +205,11 @@ ExpertResult train_expert(
   PeriodicEvaluation evaluation(run, config.seed, config.eval_every,
                                 config.eval_episodes, best_path);
   evaluation.restore_best_return(state.best_return);
-  CsvLog log(
-      output_dir + "/metrics.csv",
-      {"iteration", "env_steps", "seconds", "steps_per_second", "train_return",
-       "eval_return", "eval_std", "loss_low", "loss_value", "entropy_low",
-       "approx_kl", "clip_fraction", "explained_variance"},
-      state.iteration);
+  RunRecord record(output_dir + "/metrics.csv", output_dir + "/curve.png",
+                   output_dir + "/result.yaml", expert_columns(),
+                   state.iteration);
+  const std::string title =
+      "expert on " + config.task + ", seed " + std::to_string(config.seed);
 
   const uint64_t per_iteration =
       static_cast<uint64_t>(ppo_config.envs) * ppo_config.steps;
@@ -214,17 +259,14 @@ ExpertResult train_expert(
       p.eval_std = eval.std();
       p.best_return = evaluation.best_return();
     }
-    log.row({double(p.iteration), double(p.env_steps), p.seconds,
-             p.steps_per_second, p.train_return,
-             p.evaluated ? p.eval_return : NAN, p.evaluated ? p.eval_std : NAN,
-             p.ppo.loss_low, p.ppo.loss_value, p.ppo.entropy_low,
-             p.ppo.approx_kl, p.ppo.clip_fraction, p.ppo.explained_variance});
+    record.row(expert_row(p));
     if (p.evaluated) {
       state.iteration = p.iteration;
       state.env_steps = p.env_steps;
       state.seconds = p.seconds;
       state.best_return = p.best_return;
       save_state(state_path, config, state, run);
+      record.plot(title, NAN);
     }
     if (progress) progress(p);
   }
@@ -238,6 +280,7 @@ ExpertResult train_expert(
   result.final_eval = evaluate_policy(
       *best.policy, run.model, run.task, config.eval_episodes,
       derive_seed(config.seed, seed_stream::kReport), ActMode::kDeterministic);
+  record.write_result(result_yaml(config, result));
   return result;
 }
 

@@ -9,7 +9,6 @@
 // stopped run go on: run the same command again.
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -78,17 +77,6 @@ int main(int argc, char** argv) {
         result.final_eval.mean(), result.final_eval.std(),
         result.final_eval.min(), result.final_eval.max(),
         result.final_eval.returns.size());
-    std::ofstream out(args[1] + "/result.yaml");
-    out << "task: " << config.task << "\nseed: " << config.seed
-        << "\nenv_steps: " << result.env_steps
-        << "\nseconds: " << result.seconds
-        << "\nsteps_per_second: " << result.env_steps / result.seconds
-        << "\ncheckpoint: " << result.checkpoint
-        << "\neval_episodes: " << result.final_eval.returns.size()
-        << "\neval_mean: " << result.final_eval.mean()
-        << "\neval_std: " << result.final_eval.std()
-        << "\neval_min: " << result.final_eval.min()
-        << "\neval_max: " << result.final_eval.max() << "\n";
   } catch (const std::exception& e) {
     std::fprintf(stderr, "train_expert: %s\n", e.what());
     return 1;

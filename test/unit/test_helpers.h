@@ -1,16 +1,24 @@
 // What several test files need: paths to the package's models and to the
-// optional reference data.
+// optional reference data, a file's text.
 #pragma once
 
 #include <sys/stat.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "hairl/sim/env.h"
 
 namespace hairl::test {
+
+// The whole file ("" when it cannot be read).
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
 
 inline std::string model_path(const std::string& file) {
   return std::string(HAIRL_MODEL_DIR) + "/" + file;

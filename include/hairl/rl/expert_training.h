@@ -58,8 +58,9 @@ struct ExpertResult {
   double seconds = 0;
 };
 
-// Writes output_dir/expert.pt (best), output_dir/last.pt and
-// output_dir/metrics.csv.
+// Writes output_dir/expert.pt (best), output_dir/last.pt, metrics.csv,
+// curve.png (at every evaluation) and, at the end, result.yaml (the best
+// checkpoint on fresh episodes): io/run_record.h.
 ExpertResult train_expert(
     const ExpertConfig& config, const std::string& model_dir,
     const std::string& output_dir,

@@ -295,9 +295,7 @@ TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
     // deterministic ones; a flat policy's has no options to sample.
     const Trainer::Report report = trainer.report(2);
     EXPECT_EQ(report.deterministic.returns.size(), 2u);
-    std::ifstream result(trainer.files().result);
-    const std::string text((std::istreambuf_iterator<char>(result)),
-                           std::istreambuf_iterator<char>());
+    const std::string text = test::read_text(trainer.files().result);
     EXPECT_NE(text.find("final_mean: "), std::string::npos);
     const bool hierarchical = algorithm(algo).hierarchical;
     EXPECT_EQ(report.sampled_options.returns.size(), hierarchical ? 2u : 0u);

@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "../../metrics_rows.h"
@@ -30,7 +31,17 @@ TEST(ExpertTraining, AStoppedRunResumesBitForBit) {
   const std::string stopped = testing::TempDir() + "/expert_stopped";
   std::filesystem::remove_all(straight);
   std::filesystem::remove_all(stopped);
-  train_expert(config, HAIRL_MODEL_DIR, straight, nullptr);
+  const ExpertResult result =
+      train_expert(config, HAIRL_MODEL_DIR, straight, nullptr);
+  // result.yaml reports the best checkpoint on fresh episodes.
+  const std::string yaml = test::read_text(straight + "/result.yaml");
+  EXPECT_NE(yaml.find("checkpoint: " + straight + "/expert.pt"),
+            std::string::npos)
+      << yaml;
+  std::ostringstream mean;
+  mean.precision(10);
+  mean << "eval_mean: " << result.final_eval.mean() << "\n";
+  EXPECT_NE(yaml.find(mean.str()), std::string::npos) << yaml;
   // Stopped after its evaluation at iteration 4 (the progress callback
   // runs after state.pt is written), then run again to the end; the
   // default generator is disturbed in between, as another run would.

@@ -1,0 +1,16 @@
+task: antpush
+algo: gail
+seed: 1
+iterations: 150
+env_steps: 614400
+seconds: 1113.555122
+demo_steps: 10264
+demo_return: 113.8111145
+best_eval_return: 112.191953
+final_episodes: 20
+final_mean: 94.22019669
+final_std: 36.34826051
+final_min: -14.73342403
+final_max: 118.98654
+final_success_rate: 0.9
+policy: /work/main/bench/results/table1/antpush_gail_s1/policy.pt

@@ -1,0 +1,16 @@
+task: antpush
+algo: gail
+seed: 2
+iterations: 150
+env_steps: 614400
+seconds: 1082.683558
+demo_steps: 10150
+demo_return: 113.9048859
+best_eval_return: 107.8370002
+final_episodes: 20
+final_mean: 112.5549501
+final_std: 6.501063524
+final_min: 86.21610631
+final_max: 116.601076
+final_success_rate: 1
+policy: /work/main/bench/results/table1/antpush_gail_s2/policy.pt
