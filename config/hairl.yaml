@@ -229,9 +229,9 @@ antpush:
   # Absorbing states (f-alone's negative reward made an early fall pay) and
   # half the rollouts on the argmax option, as evaluated: 97 % success on
   # 100 episodes on each of 3 seeds, against 90-93 % without them, before
-  # the rollout slices; with them, Table I's seeds 0 and 1 reached 89 % and
-  # 82 % (bench/results/README.md, "AntPush: a longer budget, and
-  # absorbing states").
+  # the rollout slices; with them, Table I's seeds 0-2 reached 89 %, 82 %
+  # and 97 % (bench/results/README.md, "AntPush's Table I row with the
+  # current code").
   absorbing: true
   argmax_option_envs: 4
   # Compute-limited budget (614,400 steps; the reference: 2,000 iterations,
