@@ -15,13 +15,16 @@
 #   bash bench/table1.sh                          # everything
 #   TASKS=hopper ALGOS=hairl SEEDS="0 1 2" bash bench/table1.sh
 #   ITERATIONS=50 bash bench/table1.sh            # a quick look
+#   TABLE=table1_i2000 ITERATIONS=2000 TASKS=antpush ALGOS=hairl \
+#     bash bench/table1.sh    # another budget: its own folder and CSV
 #   HAIRL_TRAIN=/elsewhere/hairl_train bash bench/table1.sh  # another build
 #     (a copy of the binary and its libhairl_*.so on LD_LIBRARY_PATH keeps
 #     long runs going while the workspace is rebuilt)
 set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
-out="$repo/bench/results/table1"
-csv="$repo/bench/results/table1.csv"
+table=${TABLE:-table1}  # another name keeps another budget's runs apart
+out="$repo/bench/results/$table"
+csv="$repo/bench/results/$table.csv"
 mkdir -p "$out"
 [ -f "$csv" ] || echo "task,demos,algo,seed,iterations,env_steps,seconds,demo_return,final_mean,final_std,final_min,final_max,best_eval_return,final_success_rate,final_option_agreement" > "$csv"
 tool="${HAIRL_TRAIN:-$ws/devel/bin/hairl_train}"
