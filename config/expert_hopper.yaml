@@ -4,7 +4,7 @@ seed: 0                   # fixes the whole run
 total_steps: 3000000      # environment steps
 eval_every: 10            # iterations between deterministic evaluations
 eval_episodes: 10         # episodes per evaluation (and in the final report)
-threads: auto             # auto (every core) or N: the rollout slices (ppo.slice_envs) side by side, PPO's two levels side by side, the posterior beside PPO; results do not depend on it (each update stays on one LibTorch thread: nn/threads.h)
+threads: auto             # auto (every core) or N: the rollout slices (ppo.slice_envs) side by side; results do not depend on it (each update stays on one LibTorch thread: nn/threads.h)
 
 policy:
   kind: flat              # one MLP Gaussian policy and a value critic

@@ -82,19 +82,20 @@ TEST(RolloutWorkers, AKilledWorkersSlicesRunInTheTrainerAndANewOneJoins) {
   const uint64_t before = jobs_of("/rollout_worker_2");
   ASSERT_TRUE(
       wait_for([&] { return jobs_of("/rollout_worker_2") > before; }, 60.0));
-  run_command("pkill -9 -f __name:=rollout_worker_[2]");
+  run_command("pkill -9 -f '__name:=rollout_worker_[2]'");
   run_command(
       "bash -c 'rosrun hairl rollout_worker __name:=late_worker "
       "> /dev/null 2>&1 &'");
   ASSERT_TRUE(wait_for([&] { return run_done(run); }, 200.0));
   const uint64_t late = jobs_of("/late_worker");
-  run_command("pkill -f __name:=late_worke[r]");
+  run_command("pkill -f '__name:=late_worke[r]'");
   EXPECT_GT(late, 0u);
   EXPECT_EQ(metrics_without_times(run),
             in_process(root + "/in_process_30", 30));
 }
 
-// (The patterns' brackets keep pkill from matching its own shell.)
+// (The patterns' brackets keep pkill from matching its own shell; the
+// quotes keep the shell from globbing them.)
 // worker_timeout is 10 s in workers.test: the stalled worker's round waits
 // that long, then its slices run in the trainer and it gets no more.
 TEST(RolloutWorkers, AStalledWorkersSlicesRunInTheTrainerAfterTheTimeout) {
@@ -111,9 +112,9 @@ TEST(RolloutWorkers, AStalledWorkersSlicesRunInTheTrainerAfterTheTimeout) {
   const uint64_t before = jobs_of("/rollout_worker_1");
   ASSERT_TRUE(
       wait_for([&] { return jobs_of("/rollout_worker_1") > before; }, 60.0));
-  run_command("pkill -STOP -f __name:=rollout_worker_[1]");
+  run_command("pkill -STOP -f '__name:=rollout_worker_[1]'");
   const bool done = wait_for([&] { return run_done(run); }, 200.0);
-  run_command("pkill -CONT -f __name:=rollout_worker_[1]");
+  run_command("pkill -CONT -f '__name:=rollout_worker_[1]'");
   ASSERT_TRUE(done);
   EXPECT_TRUE(warned) << "no timeout warning for rollout_worker_1";
   EXPECT_EQ(metrics_without_times(run),

@@ -208,9 +208,11 @@ PolicyEvaluation evaluate(PolicyImpl& policy, const torch::Tensor& normalized,
                           const torch::Tensor& prev_option,
                           const torch::Tensor& option,
                           const torch::Tensor& action);
-// evaluate()'s two halves, which share no parameter: the high level's
-// (log_prob_high, entropy_high, option_probs) and the low level's with the
-// critic's (log_prob_low, entropy_low, option_values).
+// evaluate()'s two halves, whose gradients reach disjoint parameters: the
+// high level's (log_prob_high, entropy_high, option_probs) and the low
+// level's with the critic's (log_prob_low, entropy_low, option_values; an
+// option policy's low level reads the high level's option context as a
+// detached input).
 PolicyEvaluation evaluate_high_level(PolicyImpl& policy,
                                      const torch::Tensor& normalized,
                                      const torch::Tensor& prev_option,
