@@ -17,11 +17,13 @@
 #   ITERATIONS=50 bash bench/table1.sh            # a quick look
 #   TABLE=table1_i2000 ITERATIONS=2000 TASKS=antpush ALGOS=hairl \
 #     bash bench/table1.sh    # another budget: its own folder and CSV
-#   HAIRL_TRAIN=/elsewhere/hairl_train bash bench/table1.sh  # another build
-#     (a copy of the binary and its libhairl_*.so on LD_LIBRARY_PATH keeps
-#     long runs going while the workspace is rebuilt)
+#   HAIRL_TRAIN=/copy/hairl_train HAIRL_LIBS=/copy/lib bash bench/table1.sh
+#     (another build: a copy of hairl_train and its libhairl_*.so keeps long
+#     runs going while the workspace is rebuilt; HAIRL_LIBS goes before the
+#     workspace's devel/lib, which sourcing it puts first)
 set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
+[ -z "${HAIRL_LIBS:-}" ] || export LD_LIBRARY_PATH="$HAIRL_LIBS:$LD_LIBRARY_PATH"
 table=${TABLE:-table1}  # another name keeps another budget's runs apart
 out="$repo/bench/results/$table"
 csv="$repo/bench/results/$table.csv"
