@@ -2,9 +2,11 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include "hairl/core/thread_pool.h"
 #include "hairl/nn/optimizer_state.h"
@@ -119,8 +121,7 @@ class LevelOrder {
 Ppo::Ppo(Policy policy, PpoConfig config, int threads)
     : policy_(std::move(policy)),
       config_(std::move(config)),
-      optimizers_(std::make_unique<Optimizers>()),
-      threads_(std::make_unique<ThreadPool>(std::min(threads, 2))) {
+      optimizers_(std::make_unique<Optimizers>()) {
   config_.validate();
   optimizers_->high_params = policy_->high_level_parameters();
   optimizers_->low_params = policy_->low_level_parameters();
@@ -131,6 +132,9 @@ Ppo::Ppo(Policy policy, PpoConfig config, int threads)
       make_adam(optimizers_->low_params, config_.lr_low, config_.adam_eps);
   optimizers_->critic = make_adam(optimizers_->critic_params, config_.lr_critic,
                                   config_.adam_eps);
+  // A second thread only for a high level to update beside the low one.
+  threads_ = std::make_unique<ThreadPool>(
+      optimizers_->high ? std::min(threads, 2) : 1);
 }
 
 Ppo::~Ppo() = default;
