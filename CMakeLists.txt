@@ -180,7 +180,7 @@ target_link_libraries(hairl_bench_policy hairl_learning)
 add_executable(hairl_bench_workers src/tools/hairl_bench_workers.cpp)
 target_link_libraries(hairl_bench_workers hairl_learning)
 add_executable(hairl_bench_ros src/tools/hairl_bench_ros.cpp)
-target_include_directories(hairl_bench_ros PRIVATE ${catkin_INCLUDE_DIRS})
+target_include_directories(hairl_bench_ros PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(hairl_bench_ros ${catkin_LIBRARIES})
 add_dependencies(hairl_bench_ros ${PROJECT_NAME}_generate_messages_cpp)
 
@@ -281,10 +281,16 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/sim/test_env.cpp
     test/unit/sim/test_scene.cpp
     test/unit/sim/test_pacer.cpp
-    test/unit/tools/test_tools.cpp
+    test/unit/ros/test_launch_end.cpp
     test/unit/main.cpp)
   target_link_libraries(test_sim hairl_core hairl_ros)
   target_compile_definitions(test_sim PRIVATE ${test_definitions})
+
+  # The command-line tools, run as the README writes them (minutes: a binary
+  # of their own keeps each under the time limit).
+  catkin_add_gtest(test_tools test/unit/tools/test_tools.cpp test/unit/main.cpp)
+  target_link_libraries(test_tools hairl_core)
+  target_compile_definitions(test_tools PRIVATE ${test_definitions})
 
   catkin_add_gtest(test_learning
     test/unit/core/test_config.cpp
@@ -297,6 +303,8 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/rl/test_segments.cpp
     test/unit/rl/test_slice_job.cpp
     test/unit/rl/test_expert_training.cpp
+    test/unit/rl/test_evaluation.cpp
+    test/unit/rl/test_policy_runner.cpp
     test/unit/io/test_checkpoint.cpp
     test/unit/il/test_progress.cpp
     test/unit/il/test_estep.cpp

@@ -5,7 +5,7 @@
 # demos (TASKS=antpush: AntPush, 10,000 demo steps, with success rates); plus H-AIRL on Hopper from the H-AIRL authors' own demonstrations
 # when ../shared/reference/hierairl/ is there.
 #
-# Every process ends with the session that started it, so the script picks
+# A run can be stopped (a signal, a machine shutdown), so the script picks
 # up where it stopped: finished runs (result.yaml) are skipped, unfinished
 # ones resume from their last checkpoint. Two single-threaded runs go at once
 # on the 2 cores. Each finished run appends one row to

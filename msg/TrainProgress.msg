@@ -6,7 +6,7 @@ string run_id              # the run's output folder
 int32 iteration
 int32 iterations           # the run's budget
 uint64 env_steps
-float64 seconds            # training time over every session of the run
+float64 seconds            # training time, summed over the run's resumes
 float64 steps_per_second
 float64 train_return       # mean return of the rollout's finished episodes (NaN: none)
 bool evaluated             # eval_* hold a fresh deterministic evaluation

@@ -3,13 +3,13 @@
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <numeric>
 #include <sstream>
 
 #include "hairl/core/random.h"
+#include "hairl/core/stopwatch.h"
 #include "hairl/core/text.h"
 #include "hairl/il/estep.h"
 #include "hairl/il/label_agreement.h"
@@ -35,11 +35,6 @@ std::vector<int64_t> as_vector(const torch::Tensor& labels) {
 DemoLabeling labeling_of(EStep e_step) {
   return e_step == EStep::kPosterior ? DemoLabeling::kPosterior
                                      : DemoLabeling::kViterbi;
-}
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 }  // namespace
@@ -308,7 +303,7 @@ torch::Tensor Trainer::State::demo_options(const torch::Tensor& normalized,
       labels = posterior->sample(normalized, demos.segments, generator);
       break;
   }
-  p.time_e_step += since(start);
+  p.time_e_step += seconds_since(start);
   if (demos.true_labels.defined()) {
     p.option_agreement = many_to_one_agreement(
         as_vector(labels), as_vector(demos.true_labels), options());
@@ -326,7 +321,7 @@ void Trainer::State::clone_demos(BehaviourCloning& cloner, int epochs,
   const auto start = Clock::now();
   p.bc_loss = cloner.fit(normalized, labels, prev, demos.actions, epochs,
                          fit_std, generator);
-  p.time_ppo += since(start);
+  p.time_ppo += seconds_since(start);
 }
 
 Trainer::State::PosteriorStep Trainer::State::posterior_step(
@@ -341,7 +336,7 @@ Trainer::State::PosteriorStep Trainer::State::posterior_step(
   PosteriorStep step;
   step.bonus =
       first.detach().gather(-1, rollout.options.unsqueeze(-1)).squeeze(-1);
-  p.time_posterior += since(start);
+  p.time_posterior += seconds_since(start);
   step.update = [this, &rollout, &p, segments, first]() mutable {
     const auto start = Clock::now();
     for (int epoch = 0; epoch < config.posterior_epochs; ++epoch) {
@@ -356,7 +351,7 @@ Trainer::State::PosteriorStep Trainer::State::posterior_step(
       p.posterior_loss = loss.item<double>();
     }
     first = torch::Tensor();  // its graph
-    p.time_posterior += since(start);
+    p.time_posterior += seconds_since(start);
   };
   return step;
 }
@@ -387,7 +382,7 @@ TrainerProgress Trainer::iterate() {
     const Rollout rollout = s.run->collector->collect(
         *policy, ppo.steps, ppo.normalize_observations, ppo.clip_actions,
         s.config.argmax_option_envs);
-    p.time_rollout = since(phase);
+    p.time_rollout = seconds_since(phase);
     s.env_steps += static_cast<uint64_t>(rollout.steps) * rollout.envs;
     if (!rollout.episode_returns.empty()) {
       p.train_return = std::accumulate(rollout.episode_returns.begin(),
@@ -400,7 +395,7 @@ TrainerProgress Trainer::iterate() {
           s.demo_options(normalized, labeling_of(s.config.e_step), p);
       phase = Clock::now();
       s.reward->train(rollout, s.demos, normalized, labels, s.generator, p);
-      p.time_discriminator = since(phase);
+      p.time_discriminator = seconds_since(phase);
     }
     torch::Tensor rewards = s.config.il_weight * s.reward->rewards(rollout);
     p.imitation_reward = rewards.mean().item<double>();
@@ -422,7 +417,7 @@ TrainerProgress Trainer::iterate() {
             rollout.steps);
       }
       p.ppo = s.run->ppo->update(rollout, rewards, progress, s.generator);
-      p.time_ppo = since(phase);
+      p.time_ppo = seconds_since(phase);
     });
     if (s.cloning) {
       // Means only: AIRL's -log pi reward sets the std.
@@ -437,14 +432,14 @@ TrainerProgress Trainer::iterate() {
   if (s.evaluation->due(s.iteration, done())) {
     const auto phase = Clock::now();
     const EpisodeStats eval = s.evaluation->evaluate(s.env_steps);
-    p.time_evaluation = since(phase);
+    p.time_evaluation = seconds_since(phase);
     p.evaluated = true;
     p.eval_return = eval.mean();
     p.eval_std = eval.std();
     if (s.run->task->has_goal()) p.eval_success_rate = eval.success_rate();
   }
   p.best_return = s.evaluation->best_return();
-  s.seconds += since(start);
+  s.seconds += seconds_since(start);
   p.seconds = s.seconds;
   p.steps_per_second = s.env_steps / std::max(1e-9, s.seconds);
   s.record->row(progress_row(p));

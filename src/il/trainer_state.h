@@ -55,7 +55,7 @@ struct Trainer::State {
 
   int iteration = 0;
   uint64_t env_steps = 0;
-  double seconds = 0;  // over every session of the run
+  double seconds = 0;  // summed over the run's resumes
 
   Policy& policy() { return run->policy; }
   const Policy& policy() const { return run->policy; }

@@ -8,9 +8,9 @@
 #include <ros/ros.h>
 #include <std_msgs/UInt64.h>
 
-#include <chrono>
 #include <memory>
 
+#include "hairl/core/stopwatch.h"
 #include "hairl/nn/threads.h"
 #include "hairl/rl/slice_job.h"
 #include "hairl/ros/params.h"
@@ -51,7 +51,7 @@ class RolloutWorkerNode {
     job.argmax_envs = static_cast<int>(req.argmax_envs);
     job.slice_state = bytes_of(req.slice_state);
     job.policy = bytes_of(req.policy);
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = hairl::Clock::now();
     try {
       const hairl::SliceJobResult result = worker_.run(job);
       res.rollout = bytes_to_message(result.rollout);
@@ -61,10 +61,7 @@ class RolloutWorkerNode {
       publish_jobs();
       ROS_DEBUG("rollout_worker: %s environments %d-%d, %d steps in %.3f s",
                 job.task.c_str(), job.first_env, job.first_env + job.envs - 1,
-                job.steps,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                              start)
-                    .count());
+                job.steps, hairl::seconds_since(start));
     } catch (const std::exception& e) {
       res.success = false;
       res.message = e.what();

@@ -10,6 +10,7 @@
 
 #include "hairl/il/label_agreement.h"
 #include "hairl/io/checkpoint.h"
+#include "hairl/nn/threads.h"
 #include "hairl/sim/model.h"
 #include "hairl/sim/task.h"
 
@@ -164,6 +165,10 @@ CheckpointEvaluation evaluate_checkpoint(const std::string& path,
                                          int64_t episodes, uint64_t seed,
                                          ActMode mode, bool record,
                                          const EpisodeObserver& observe) {
+  // A threaded forward pass of the batch of episodes changes the last bits
+  // of actions (AntPush's expert, 100 episodes: 111.8 at one thread, 107.3
+  // at two), so a seed would no longer fix the result: see nn/threads.h.
+  set_compute_threads(1);
   const PolicyCheckpoint checkpoint = load_policy(path);
   std::shared_ptr<const Task> task = make_task(checkpoint.task);
   ModelPtr model = load_model(model_dir + "/" + task->model_file());

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "hairl/core/random.h"
+#include "hairl/core/stopwatch.h"
 #include "hairl/core/text.h"
 #include "hairl/io/checked_file.h"
 #include "hairl/io/checkpoint.h"
@@ -217,9 +218,8 @@ ExpertResult train_expert(
       (config.total_steps + per_iteration - 1) / per_iteration);
   // A resumed run's clock goes on from the seconds it had spent.
   const auto start =
-      std::chrono::steady_clock::now() -
-      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-          std::chrono::duration<double>(state.seconds));
+      Clock::now() - std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(state.seconds));
   ExpertProgress p;
   p.iterations = iterations;
   p.best_return = state.best_return;
@@ -242,9 +242,7 @@ ExpertResult train_expert(
 
     p.iteration = it + 1;
     p.env_steps = p.iteration * per_iteration;
-    p.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-            .count();
+    p.seconds = seconds_since(start);
     p.steps_per_second = p.env_steps / p.seconds;
     // NaN when no episode ended this iteration (not the last one's figure).
     p.train_return = rollout.episode_returns.empty()

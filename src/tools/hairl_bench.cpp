@@ -2,23 +2,20 @@
 // same physics work, reported as ratios measured in one run.
 //
 //   hairl_bench MODEL_DIR [--task hopper] [--steps 20000] [--raw-rate-file F]
-#include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "arguments.h"
+#include "hairl/core/stopwatch.h"
 #include "hairl/sim/env.h"
 #include "hairl/sim/env_batch.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using hairl::Clock;
+using hairl::seconds_since;
 
 // One recorded rollout: the state after each reset and every action, so that
 // raw MuJoCo can replay exactly the physics the Env did.
@@ -81,13 +78,18 @@ int main(int argc, char** argv) {
   int steps = 20000;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--task")
+    if (flag == "--task") {
       task_name = argv[i + 1];
-    else if (flag == "--steps")
-      steps = std::atoi(argv[i + 1]);
-    else if (flag == "--raw-rate-file")
+    } else if (flag == "--steps") {
+      try {
+        steps = static_cast<int>(hairl::integer_argument(flag, argv[i + 1], 1));
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "hairl_bench: %s\n", e.what());
+        return 2;
+      }
+    } else if (flag == "--raw-rate-file") {
       rate_file = argv[i + 1];
-    else {
+    } else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;
     }

@@ -4,24 +4,36 @@
 //   hairl_bench_demos [--steps 1000000] [--bag PATH]
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
+#include "arguments.h"
 #include "hairl/ros/demo_bag.h"
 
 int main(int argc, char** argv) {
-  long steps = 1000000;
+  int64_t steps = 1000000;
   std::string bag =
       (std::filesystem::temp_directory_path() /
        ("hairl_bench_demos_" + std::to_string(::getpid()) + ".bag"))
           .string();
-  for (int i = 1; i + 1 < argc; i += 2) {
+  for (int i = 1; i < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--steps")
-      steps = std::atol(argv[i + 1]);
-    else if (flag == "--bag")
-      bag = argv[i + 1];
+    try {
+      if (i + 1 >= argc) throw std::invalid_argument(flag + " has no value");
+      if (flag == "--steps") {
+        steps = hairl::integer_argument(flag, argv[i + 1], 1);
+      } else if (flag == "--bag") {
+        bag = argv[i + 1];
+      } else {
+        throw std::invalid_argument("unknown option " + flag);
+      }
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr,
+                   "hairl_bench_demos: %s\nusage: hairl_bench_demos [--steps "
+                   "N] [--bag PATH]\n",
+                   e.what());
+      return 2;
+    }
   }
   const int length = 1000;
   const auto write_start = std::chrono::steady_clock::now();

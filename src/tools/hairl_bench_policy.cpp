@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "arguments.h"
 #include "hairl/io/checkpoint.h"
 #include "hairl/nn/threads.h"
 #include "hairl/rl/policy_runner.h"
@@ -37,8 +37,17 @@ double median_latency_us(hairl::PolicyRunner& runner, int calls) {
 
 int main(int argc, char** argv) {
   int calls = 20000;
-  if (argc == 3 && std::string(argv[1]) == "--calls")
-    calls = std::atoi(argv[2]);
+  if (argc == 3 && std::string(argv[1]) == "--calls") {
+    try {
+      calls = static_cast<int>(hairl::integer_argument("--calls", argv[2], 1));
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "hairl_bench_policy: %s\n", e.what());
+      return 2;
+    }
+  } else if (argc != 1) {
+    std::fprintf(stderr, "usage: hairl_bench_policy [--calls N]\n");
+    return 2;
+  }
   hairl::set_compute_threads(1);
   const std::string dir = std::filesystem::temp_directory_path() /
                           ("hairl_bench_policy_" + std::to_string(::getpid()));

@@ -20,12 +20,11 @@
 #include <random>
 #include <thread>
 
-namespace {
-using Clock = std::chrono::steady_clock;
+#include "hairl/core/stopwatch.h"
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+namespace {
+using hairl::Clock;
+using hairl::seconds_since;
 
 bool wait_until(const std::function<bool()>& done, double seconds) {
   const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);

@@ -7,12 +7,12 @@
 //   hairl_bench_workers CONFIG.yaml MODELS_DIR [TASK...]
 #include <torch/torch.h>
 
-#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "hairl/core/config.h"
+#include "hairl/core/stopwatch.h"
 #include "hairl/il/trainer_config.h"
 #include "hairl/io/checkpoint.h"
 #include "hairl/nn/threads.h"
@@ -20,10 +20,8 @@
 #include "hairl/sim/task.h"
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using hairl::Clock;
+using hairl::seconds_since;
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,15 +55,15 @@ int main(int argc, char** argv) {
     auto start = Clock::now();
     job.slice_state = hairl::slice_state_bytes(slice);
     job.policy = hairl::policy_checkpoint_bytes(name, *policy, 0);
-    const double make = since(start);
+    const double make = seconds_since(start);
     hairl::SliceWorker worker(argv[2]);
     start = Clock::now();
     const hairl::SliceJobResult result = worker.run(job);
-    const double run = since(start);
+    const double run = seconds_since(start);
     start = Clock::now();
     hairl::decode_slice_rollout(result.rollout);
     hairl::load_slice_state(slice, result.slice_state);
-    const double take = since(start);
+    const double take = seconds_since(start);
     char shape[32];
     std::snprintf(shape, sizeof(shape), "%d x %d", job.envs, job.steps);
     std::printf("%-8s %12s %12zu %12zu %10.3f %10.3f %10.3f\n", name.c_str(),

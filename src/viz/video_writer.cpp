@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -36,6 +37,12 @@ VideoWriter::VideoWriter(const std::string& mp4, int width, int height,
           << " -i - -map 0 -c:v libx264 -pix_fmt yuv420p -preset veryfast "
           << "-f mp4 " << quoted(partial_);
   if (!frames_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(frames_dir, error);
+    if (error) {
+      throw std::runtime_error("cannot make the frames folder '" + frames_dir +
+                               "': " + error.message());
+    }
     command << " -map 0 " << quoted(frames_dir + "/frame_%05d.png");
   }
   command << " 2> " << quoted(log_);

@@ -18,7 +18,7 @@
   X(iteration, int32, iteration, true, "") \
   X(iterations, int32, iterations, false, "the run's budget") \
   X(env_steps, uint64, env_steps, true, "") \
-  X(seconds, float64, seconds, true, "training time over every session of the run") \
+  X(seconds, float64, seconds, true, "training time, summed over the run's resumes") \
   X(steps_per_second, float64, steps_per_second, true, "") \
   X(train_return, float64, train_return, true, "mean return of the rollout's finished episodes (NaN: none)") \
   X(evaluated, bool, evaluated, false, "eval_* hold a fresh deterministic evaluation") \

@@ -59,8 +59,9 @@ struct CheckpointEvaluation {
   bool has_goal = false;      // the task reports successes (Task::has_goal)
 };
 // Loads the policy at `path` and its task's model from `model_dir`, then
-// runs evaluate_policy. Throws CheckpointError for a bad file or one that
-// does not fit its task.
+// runs evaluate_policy on one compute thread (set_compute_threads(1): the
+// same result whatever the machine's cores). Throws CheckpointError for a
+// bad file or one that does not fit its task.
 CheckpointEvaluation evaluate_checkpoint(const std::string& path,
                                          const std::string& model_dir,
                                          int64_t episodes, uint64_t seed,

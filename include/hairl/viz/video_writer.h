@@ -12,9 +12,9 @@ namespace hairl {
 class VideoWriter {
  public:
   // Starts ffmpeg writing `mp4` (and frames_dir/frame_00001.png, ... when
-  // frames_dir is not empty); throws std::runtime_error when it cannot. The
-  // video goes to MP4.partial, renamed to `mp4` by a successful close():
-  // a file at `mp4` is always whole.
+  // frames_dir is not empty, made if missing); throws std::runtime_error
+  // when it cannot. The video goes to MP4.partial, renamed to `mp4` by a
+  // successful close(): a file at `mp4` is always whole.
   VideoWriter(const std::string& mp4, int width, int height, double fps,
               const std::string& frames_dir = "");
   ~VideoWriter();  // without close(): stops ffmpeg, removes MP4.partial

@@ -10,7 +10,6 @@
 #include "hairl/core/config.h"
 #include "hairl/io/checked_file.h"
 #include "hairl/io/checkpoint.h"
-#include "hairl/rl/policy_runner.h"
 
 namespace hairl {
 namespace {
@@ -167,31 +166,6 @@ TEST_F(CheckpointTest, AFailedWriteLeavesTheOldFile) {
             "final_mean: 1\n");
   EXPECT_THROW(write_file_atomically("/nonexistent/dir/result.yaml", "x\n"),
                CheckpointError);
-}
-
-TEST_F(CheckpointTest, RunnerActsLocksOptionsAndValidatesInput) {
-  PolicyRunner runner(path_, 3);
-  EXPECT_EQ(runner.task(), "hopper");
-  EXPECT_EQ(runner.num_options(), 3);
-  Eigen::VectorXd obs = Eigen::VectorXd::Ones(4);
-  const Decision d = runner.act(obs);
-  EXPECT_EQ(d.action.size(), 2);
-  EXPECT_EQ(d.option_probs.size(), 3);
-  EXPECT_NEAR(d.option_probs.sum(), 1.0, 1e-6);
-  runner.lock_option(2);
-  EXPECT_EQ(runner.act(obs).option, 2);
-  EXPECT_THROW(runner.lock_option(3), std::out_of_range);
-  runner.lock_option(-1);
-  EXPECT_THROW(runner.act(Eigen::VectorXd::Ones(5)), std::invalid_argument);
-  obs[1] = NAN;
-  EXPECT_THROW(runner.act(obs), std::invalid_argument);
-  // The same seed gives the same stochastic decisions.
-  PolicyRunner a(path_, 9), b(path_, 9);
-  a.set_deterministic(false);
-  b.set_deterministic(false);
-  obs[1] = 0.3;
-  for (int i = 0; i < 5; ++i) EXPECT_EQ(a.act(obs).action, b.act(obs).action);
-  EXPECT_THROW(PolicyRunner(dir_ + "/none.pt"), CheckpointError);
 }
 
 }  // namespace

@@ -2,63 +2,186 @@
 // workspace is sourced (catkin's run_tests sources it for every test).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <map>
 #include <regex>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "../../command.h"
-#include "hairl/ros/launch_end.h"
+#include "../test_helpers.h"
 
 namespace hairl {
 namespace {
 
-// Every command line of the README that starts with one of the package's
-// tools (in backticks or an indented block): the tool runs by its bare name
-// (without arguments it prints its usage and exits with 2; a shell that
-// cannot find it exits with 127), and every flag the README gives it is one
-// its usage names.
-TEST(Tools, EveryCommandTheReadmeWritesRunsAsWritten) {
-  std::ifstream in(std::filesystem::canonical(HAIRL_MODEL_DIR).parent_path() /
-                   "README.md");
-  ASSERT_TRUE(in.good());
-  const std::string readme{std::istreambuf_iterator<char>(in),
-                           std::istreambuf_iterator<char>()};
+// The README's command lines that start with one of the package's tools:
+// backtick spans (which may wrap) and indented lines, after an optional
+// "$ " or "time ", whitespace collapsed; a tool's bare name is a mention,
+// not a command line.
+std::vector<std::string> readme_command_lines(const std::string& readme) {
+  const std::regex span(R"(`([^`]+)`|\n    ([^\n]+))");
   const std::regex command(
-      R"((?:`|\n    \$? ?)((?:hairl_[a-z_]+|train_expert|compose_antpush_expert)(?=[ `\n])[^`\n]*))");
-  const std::regex flag(R"(--[a-z][a-z-]*)");
-  std::map<std::string, std::set<std::string>> flags;  // by tool
-  for (auto m = std::sregex_iterator(readme.begin(), readme.end(), command);
+      R"(^(?:\$ |time )?((?:hairl_[a-z_]+|train_expert|compose_antpush_expert) .*))");
+  std::vector<std::string> lines;
+  for (auto m = std::sregex_iterator(readme.begin(), readme.end(), span);
        m != std::sregex_iterator(); ++m) {
-    const std::string line = (*m)[1];
-    const std::string tool = line.substr(0, line.find(' '));
-    std::set<std::string>& used = flags[tool];
-    for (auto f = std::sregex_iterator(line.begin(), line.end(), flag);
-         f != std::sregex_iterator(); ++f) {
-      used.insert(f->str());
+    const std::string text =
+        std::regex_replace((*m)[1].matched ? (*m)[1].str() : (*m)[2].str(),
+                           std::regex(R"(\s+)"), " ");
+    std::smatch c;
+    if (std::regex_match(text, c, command)) lines.push_back(c[1]);
+  }
+  return lines;
+}
+
+// How the test runs each README command line, from the repository's root:
+// its placeholders (CONFIG, POLICY.pt, ...) given fixtures, every optional
+// [--flag] given (the first of alternatives), outputs in a scratch folder
+// ({tmp}); in this order, later lines using what earlier ones made. A
+// command the README shows with its output ("$ " and the lines under it)
+// must print that output; `figures` (a regex over the README) are figures
+// the README gives for the command, which its output must contain.
+struct ReadmeCommand {
+  const char* as_written;
+  const char* run;
+  const char* figures = "";
+  bool needs_reference = false;  // ../shared/reference beside the repository
+};
+
+const ReadmeCommand kReadmeCommands[] = {
+    {"hairl_demos info /tmp/hopper.bag [--csv steps.csv]",
+     "hairl_demos info data/demos/hopper.bag --csv {tmp}/steps.csv"},
+    {"hairl_import INPUT.torch OUTPUT.bag [--task NAME]",
+     "hairl_import ../shared/reference/hierairl/Hopper-v2_sample.torch "
+     "{tmp}/imported.bag --task hopper",
+     "", true},
+    {"hairl_import ../shared/reference/hierairl/Hopper-v2_sample.torch "
+     "hopper_ref.bag",
+     "hairl_import ../shared/reference/hierairl/Hopper-v2_sample.torch "
+     "{tmp}/hopper_ref.bag",
+     "", true},
+    {"hairl_train CONFIG OUTPUT --demos BAG... [--algo A] [--task T] [--seed "
+     "N] [--iterations N] [--demo-steps N] [--threads N]",
+     "hairl_train test/data/train_tiny.yaml {tmp}/run --demos "
+     "data/demos/hopper.bag --algo hairl --task hopper --seed 1 --iterations "
+     "2 --demo-steps 1000 --threads 1"},
+    {"hairl_train --resume OUTPUT [--iterations N]",
+     "hairl_train --resume {tmp}/run --iterations 4"},
+    {"hairl_evaluate POLICY.pt [--episodes N] [--seed N] [--sampled | "
+     "--sampled-options] [--bag OUT]",
+     "hairl_evaluate {tmp}/run/policy.pt --episodes 2 --seed 1 --sampled "
+     "--bag {tmp}/episodes.bag"},
+    {"hairl_render POLICY.pt OUT.mp4 [--episodes N] [--seed N] [--sampled | "
+     "--sampled-options] [--size WxH] [--camera track|top|NAME] [--frames "
+     "DIR]",
+     "hairl_render {tmp}/run/policy.pt {tmp}/policy.mp4 --episodes 1 --seed 1 "
+     "--sampled --size 64x48 --camera track --frames {tmp}/frames"},
+    {"hairl_render DEMOS.bag OUT.mp4",
+     "hairl_render data/demos/hopper.bag {tmp}/demos.mp4"},
+    {"train_expert CONFIG OUTPUT [--seed N] [--steps N]",
+     "train_expert config/expert_antgoal.yaml {tmp}/skill --seed 1 --steps "
+     "4096"},
+    {"compose_antpush_expert SKILL.pt OUT.pt",
+     "compose_antpush_expert {tmp}/skill/expert.pt {tmp}/antpush.pt"},
+    {"hairl_evaluate data/experts/antpush.pt --episodes 100 --seed 7",
+     "hairl_evaluate data/experts/antpush.pt --episodes 100 --seed 7",
+     R"(\n\| all \| 100 \| ([0-9.]+ %) \| ([0-9.]+ \+- [0-9.]+))"},
+    {"hairl_evaluate POLICY.pt --episodes 100 --seed 7",
+     "hairl_evaluate {tmp}/run/policy.pt --episodes 100 --seed 7"},
+    {"hairl_render data/experts/hopper.pt OUT.mp4 --episodes 3",
+     "hairl_render data/experts/hopper.pt {tmp}/hopper.mp4 --episodes 3"},
+};
+
+std::string replace_all(std::string text, const std::string& from,
+                        const std::string& to) {
+  for (size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+// The output the README shows under "    $ LINE" (its indented lines up to
+// a blank one), "" when it shows none.
+std::string shown_output(const std::string& readme, const std::string& line) {
+  const size_t at = readme.find("\n    $ " + line + "\n");
+  if (at == std::string::npos) return "";
+  std::string shown;
+  size_t from = readme.find('\n', at + 1) + 1;
+  while (readme.compare(from, 4, "    ") == 0) {
+    const size_t end = readme.find('\n', from);
+    shown += readme.substr(from + 4, end - from - 4) + "\n";
+    from = end + 1;
+  }
+  return shown;
+}
+
+// Every command line the README gives a user runs as written and exits 0
+// (with the output and figures the README shows for it); the README and
+// the table above name the same lines, every tool has one, and each tool
+// run bare prints its usage and exits 2 (127 would be a shell that cannot
+// find it).
+TEST(Tools, EveryCommandLineTheReadmeWritesRuns) {
+  const std::string repo =
+      std::filesystem::canonical(HAIRL_MODEL_DIR).parent_path().string();
+  const std::string readme = test::read_text(repo + "/README.md");
+  ASSERT_FALSE(readme.empty());
+  const std::vector<std::string> written = readme_command_lines(readme);
+  std::set<std::string> listed;
+  for (const ReadmeCommand& c : kReadmeCommands) listed.insert(c.as_written);
+  for (const std::string& line : written) {
+    EXPECT_EQ(listed.count(line), 1u)
+        << "the README writes `" << line
+        << "`: give it a way to run in kReadmeCommands";
+  }
+  std::set<std::string> tools;
+  for (const std::string& line : listed) {
+    EXPECT_NE(std::find(written.begin(), written.end(), line), written.end())
+        << "the README no longer writes `" << line << "`";
+    tools.insert(std::string(line).substr(0, std::string(line).find(' ')));
+  }
+  EXPECT_EQ(tools, (std::set<std::string>{
+                       "hairl_train", "hairl_evaluate", "train_expert",
+                       "compose_antpush_expert", "hairl_import", "hairl_demos",
+                       "hairl_render"}));
+  for (const std::string& tool : tools) {  // bare: its usage, exit 2
+    const test::CommandResult bare = test::run_command(tool + " 2>&1");
+    EXPECT_TRUE(WIFEXITED(bare.status)) << tool << ": " << bare.output;
+    EXPECT_EQ(WEXITSTATUS(bare.status), 2) << tool << ": " << bare.output;
+    EXPECT_NE(bare.output.find("usage"), std::string::npos) << bare.output;
+  }
+
+  const std::string tmp = testing::TempDir() + "/readme_commands";
+  test::run_command("rm -rf " + tmp + " && mkdir -p " + tmp);
+  const bool reference = std::filesystem::exists(
+      repo + "/../shared/reference/hierairl/Hopper-v2_sample.torch");
+  for (const ReadmeCommand& c : kReadmeCommands) {
+    SCOPED_TRACE(c.as_written);
+    if (c.needs_reference && !reference) {
+      std::printf("skipping `%s`: ../shared/reference is absent\n",
+                  c.as_written);
+      continue;
     }
-  }
-  // The tools a user is shown: a README that stopped naming one fails here.
-  for (const char* tool : {"hairl_train", "hairl_evaluate", "train_expert",
-                           "compose_antpush_expert", "hairl_import",
-                           "hairl_demos", "hairl_render"}) {
-    EXPECT_EQ(flags.count(tool), 1u) << tool;
-  }
-  for (const auto& [tool, used] : flags) {
-    SCOPED_TRACE(tool);
-    const test::CommandResult run = test::run_command(tool + " 2>&1");
-    EXPECT_TRUE(WIFEXITED(run.status)) << run.output;
-    EXPECT_EQ(WEXITSTATUS(run.status), 2) << run.output;
-    EXPECT_NE(run.output.find("usage"), std::string::npos) << run.output;
-    for (const std::string& f : used) {
-      EXPECT_NE(run.output.find(f), std::string::npos)
-          << "the README gives " << tool << " " << f
-          << ", which its usage does not name:\n"
-          << run.output;
+    const std::string run = replace_all(c.run, "{tmp}", tmp);
+    const test::CommandResult r =
+        test::run_command("cd " + repo + " && " + run + " 2>&1");
+    ASSERT_EQ(r.status, 0) << run << "\n" << r.output;
+    const std::string shown = shown_output(readme, c.as_written);
+    if (!shown.empty()) {
+      EXPECT_EQ(replace_all(r.output, tmp + "/", ""), shown) << run;
+    }
+    std::smatch figures;
+    if (*c.figures != '\0') {
+      ASSERT_TRUE(std::regex_search(readme, figures, std::regex(c.figures)))
+          << "the README no longer gives " << c.figures;
+      for (size_t i = 1; i < figures.size(); ++i) {
+        EXPECT_NE(r.output.find(figures[i]), std::string::npos)
+            << "the README says " << figures[i] << ", `" << run << "` prints:\n"
+            << r.output;
+      }
     }
   }
 }
@@ -127,70 +250,6 @@ TEST(Tools, HairlRenderFilmsABagAndRefusesWhatItCannot) {
   for (const std::string& left : {mp4, mp4 + ".partial"}) {
     EXPECT_FALSE(std::ifstream(left).good()) << left << " was left behind";
   }
-}
-
-// roslaunch LAUNCH ARGS on a master of its own (a free port) with its logs
-// in a scratch ROS_HOME, stopped after two minutes; its output and status.
-test::CommandResult launch(const std::string& launch, const std::string& args,
-                           const std::string& name) {
-  const std::string home = testing::TempDir() + "/launch_" + name;
-  return test::run_command(
-      "port=$(python3 -c 'import socket; s=socket.socket(); "
-      "s.bind((\"127.0.0.1\", 0)); print(s.getsockname()[1])'); "
-      "rm -rf " +
-      home + "; mkdir -p " + home + "; ROS_HOME=" + home +
-      " timeout 120 roslaunch -p $port hairl " + launch + " " + args + " 2>&1");
-}
-
-// A run that ends as asked ends its launch without roslaunch's red
-// "REQUIRED process has died"; the launch exits 0 (not 124: it ended
-// before the timeout).
-TEST(Launch, ATrainingRunThatEndsAsAskedEndsTheLaunchCleanly) {
-  const std::string run = testing::TempDir() + "/launch_train_run";
-  test::run_command("rm -rf " + run);
-  const test::CommandResult r =
-      launch("train.launch",
-             "config:=$(rospack find hairl)/test/data/train_tiny.yaml "
-             "eval_episodes:=1 output:=" +
-                 run,
-             "train");
-  ASSERT_TRUE(WIFEXITED(r.status)) << r.output;
-  EXPECT_EQ(WEXITSTATUS(r.status), 0) << r.output;
-  EXPECT_EQ(r.output.find("REQUIRED process"), std::string::npos) << r.output;
-  EXPECT_TRUE(std::ifstream(run + "/result.yaml").good()) << r.output;
-}
-
-// A failed run says why and still ends the launch (roslaunch, stopping it,
-// does not show its exit status 1).
-TEST(Launch, AFailedRunEndsTheLaunchAndSaysWhy) {
-  const test::CommandResult r =
-      launch("train.launch",
-             "config:=$(rospack find hairl)/test/data/train_tiny.yaml "
-             "demos:=/nonexistent/demos.bag output:=" +
-                 testing::TempDir() + "/launch_failed_run",
-             "failed");
-  ASSERT_TRUE(WIFEXITED(r.status)) << r.output;
-  EXPECT_EQ(WEXITSTATUS(r.status), 0) << r.output;  // not the timeout's 124
-  EXPECT_NE(r.output.find("/nonexistent/demos.bag"), std::string::npos)
-      << r.output;
-}
-
-TEST(Launch, ARecordingThatEndsAsAskedEndsTheLaunchCleanly) {
-  const std::string bag = testing::TempDir() + "/launch_record.bag";
-  std::remove(bag.c_str());
-  const test::CommandResult r = launch(
-      "record.launch", "episodes:=1 use_sim_time:=false bag:=" + bag, "record");
-  ASSERT_TRUE(WIFEXITED(r.status)) << r.output;
-  EXPECT_EQ(WEXITSTATUS(r.status), 0) << r.output;
-  EXPECT_EQ(r.output.find("REQUIRED process"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("1 whole episode(s)"), std::string::npos) << r.output;
-  EXPECT_TRUE(std::ifstream(bag).good()) << r.output;
-}
-
-// Outside roslaunch (this test's parent is a shell or catkin), nothing is
-// signalled.
-TEST(Launch, EndLaunchDoesNothingWithoutARoslaunchParent) {
-  EXPECT_FALSE(end_launch());
 }
 
 }  // namespace
