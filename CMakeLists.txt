@@ -226,7 +226,7 @@ target_compile_definitions(hairl_evaluate PRIVATE
 
 # A scripted demo of the simulator node (make run).
 add_executable(sim_demo src/tools/sim_demo.cpp)
-target_include_directories(sim_demo PRIVATE ${catkin_INCLUDE_DIRS})
+target_include_directories(sim_demo PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim_demo ${catkin_LIBRARIES})
 add_dependencies(sim_demo ${PROJECT_NAME}_generate_messages_cpp)
 

@@ -2,12 +2,12 @@
 // 1000-step lockstep episodes, then times load_demo_bags on it.
 //
 //   hairl_bench_demos [--steps 1000000] [--bag PATH]
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include "arguments.h"
+#include "hairl/core/stopwatch.h"
 #include "hairl/ros/demo_bag.h"
 
 int main(int argc, char** argv) {
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     }
   }
   const int length = 1000;
-  const auto write_start = std::chrono::steady_clock::now();
+  const auto write_start = hairl::Clock::now();
   {
     hairl::DemoBagWriter writer(bag);
     hairl::DemoInfo info;
@@ -68,14 +68,10 @@ int main(int argc, char** argv) {
     }
     writer.close();
   }
-  const double write_s = std::chrono::duration<double>(
-                             std::chrono::steady_clock::now() - write_start)
-                             .count();
-  const auto start = std::chrono::steady_clock::now();
+  const double write_s = hairl::seconds_since(write_start);
+  const auto start = hairl::Clock::now();
   const hairl::Demonstrations demos = hairl::load_demo_bags({bag}, "hopper");
-  const double load_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
+  const double load_s = hairl::seconds_since(start);
   std::printf(
       "demonstration bag of %zu Hopper steps (%zu episodes, %.0f MB; written "
       "in %.1f s)\n",

@@ -5,11 +5,12 @@
 #include <hairl/Step.h>
 #include <ros/ros.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <random>
+
+#include "hairl/core/stopwatch.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "sim_demo");
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
     double ret = 0.0;
     int t = 0;
     std::string end = "still running";
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = hairl::Clock::now();
     for (; t < static_cast<int>(i.horizon); ++t) {
       hairl::Step srv;
       srv.request.action.option = -1;
@@ -79,9 +80,7 @@ int main(int argc, char** argv) {
         break;
       }
     }
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-            .count();
+    const double secs = hairl::seconds_since(start);
     std::printf("  %-20s %4d steps, return %8.2f, %s, %.0f steps/s via ~step\n",
                 controller.name, t, ret, end.c_str(), t / secs);
   }
