@@ -70,12 +70,14 @@ add_library(hairl_learning
   src/io/checkpoint.cpp
   src/io/learning_curve.cpp
   src/io/metrics.cpp
+  src/io/reward_checkpoint.cpp
   src/io/run_record.cpp
   src/il/adversarial_reward.cpp
   src/il/behaviour_cloning.cpp
   src/il/demo_batch.cpp
   src/il/estep.cpp
   src/il/label_agreement.cpp
+  src/il/learned_reward.cpp
   src/il/progress.cpp
   src/il/run_summary.cpp
   src/il/trainer.cpp
@@ -131,7 +133,7 @@ target_link_libraries(hairl_demos hairl_ros)
 # sourced, so that every README command works as written; nodes stay under
 # lib/hairl for rosrun and launch files.
 set(hairl_tools hairl_import hairl_demos hairl_train hairl_evaluate
-  hairl_render compose_antpush_expert)
+  hairl_reward hairl_render compose_antpush_expert)
 
 # Nodes: translation between ROS and the core, nothing more.
 add_executable(sim_node src/nodes/sim_node.cpp)
@@ -224,6 +226,12 @@ target_link_libraries(hairl_evaluate hairl_ros hairl_learning)
 target_compile_definitions(hairl_evaluate PRIVATE
   HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
+add_executable(hairl_reward src/tools/hairl_reward.cpp)
+target_include_directories(hairl_reward PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(hairl_reward hairl_ros hairl_learning)
+target_compile_definitions(hairl_reward PRIVATE
+  HAIRL_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+
 # A scripted demo of the simulator node (make run).
 add_executable(sim_demo src/tools/sim_demo.cpp)
 target_include_directories(sim_demo PRIVATE include ${catkin_INCLUDE_DIRS})
@@ -306,7 +314,9 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/rl/test_evaluation.cpp
     test/unit/rl/test_policy_runner.cpp
     test/unit/io/test_checkpoint.cpp
+    test/unit/io/test_reward_checkpoint.cpp
     test/unit/il/test_progress.cpp
+    test/unit/il/test_learned_reward.cpp
     test/unit/il/test_estep.cpp
     test/unit/il/test_trainer_config.cpp
     test/unit/il/test_trainer.cpp

@@ -9,7 +9,8 @@
 #     compare test/data/same_results_short
 #
 # Runs hairl_train for every algo (Hopper, seed 0, the shipped demos,
-# ITERATIONS, default 150: every phase runs many times) and train_expert
+# ITERATIONS, default 150: every phase runs many times; ppo and option_ppo
+# on the rewards the airl and hairl runs learned) and train_expert
 # (Hopper, seed 0, EXPERT_STEPS, default 204,800), THREADS (default 1) each
 # (results do not depend on it, so any count compares). record
 # keeps, per run, its metrics rows without the time columns and the sha256 of
@@ -21,6 +22,7 @@ source "$(dirname "$0")/../scripts/env.sh"
   echo "usage: bash bench/same_results.sh record|compare DIR" >&2; exit 2; }
 mode=$1 dir=$2
 algos="hairl option_airl hgail option_gail gail airl bc hbc"
+reward_algos="option_ppo ppo"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -49,22 +51,31 @@ run_all() {  # into $1
   "$ws/devel/bin/train_expert" "$repo/config/expert_hopper.yaml" "$out/expert" \
     --seed 0 --threads "${THREADS:-1}" --steps "${EXPERT_STEPS:-204800}" > "$out/expert.log" 2>&1 &
   wait
+  # PPO on the rewards learned above: option_ppo on hairl's, ppo on airl's.
+  for algo in $reward_algos; do
+    local source=hairl
+    [ "$algo" = ppo ] && source=airl
+    "$ws/devel/bin/hairl_train" "$repo/config/hairl.yaml" "$out/$algo" \
+      --reward "$out/$source/reward.pt" --task hopper --algo "$algo" \
+      --seed 0 --threads "${THREADS:-1}" --iterations "${ITERATIONS:-150}" > "$out/$algo.log" 2>&1 &
+  done
+  wait
 }
 
 if [ "$mode" = record ]; then
   mkdir -p "$dir"
   run_all "$work"
-  for run in $algos expert; do fingerprint "$work/$run" > "$dir/$run.txt"; done
-  echo "recorded $(echo $algos expert | wc -w) runs in $dir"
+  for run in $algos expert $reward_algos; do fingerprint "$work/$run" > "$dir/$run.txt"; done
+  echo "recorded $(echo $algos expert $reward_algos | wc -w) runs in $dir"
 else
   run_all "$work"
   differ=0
-  for run in $algos expert; do
+  for run in $algos expert $reward_algos; do
     if fingerprint "$work/$run" | cmp -s - "$dir/$run.txt"; then
       echo "same    $run"
     else
       echo "DIFFERS $run"; differ=1
-      fingerprint "$work/$run" | diff "$dir/$run.txt" - | head -n 4
+      fingerprint "$work/$run" | diff "$dir/$run.txt" - | head -n 4 || true
     fi
   done
   exit $differ

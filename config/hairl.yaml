@@ -9,11 +9,17 @@ task: hopper              # hopper | walker2d | antpush | ant | patrol
 # option_gail  GAIL on (S, Z, Z', A), no directed information
 # gail, airl   flat policy, discriminator on (S, A)
 # bc, hbc      behaviour cloning, flat / hierarchical (EM with the E-step)
+# ppo, option_ppo  PPO, flat / hierarchical, on `reward` (no demos)
 # The algo decides policy.kind (option or flat).
 algo: hairl
 seed: 0                   # fixes the whole run (envs, networks, demo choice)
 iterations: 2000          # reference: 2000 (about 8.2 M env steps)
 demo_steps: 1000          # whole demo episodes, shuffled by seed, up to this many steps (0: all); paper: Hopper 1000, Walker 5000
+# A learned reward, a run's reward.pt (every adversarial run writes one
+# beside policy.pt), for algo ppo or option_ppo to train a fresh policy on:
+# no demos, no discriminator. A reward over N options needs option_ppo with
+# policy.options N; one of another task or sizes is refused.
+reward: ""
 # E-step for unannotated demos (annotated ones skip it): viterbi, the MAP
 # option path under the current policy (the reference's default), or
 # posterior, samples from the GRU posterior (the paper's Algorithm 1).
@@ -33,7 +39,9 @@ di_entropy: 1.0e-4        # high-level entropy bonus with directed information (
 # tasks that end when the robot falls, logit is mostly negative and the policy
 # learns to fall at once (measured on Hopper: training episodes shrank from 16
 # to 6 steps in 30 iterations); d's and softplus's positive reward keeps it
-# alive. Use logit on tasks without termination.
+# alive. Use logit on tasks without termination. f = f alone, AIRL's
+# disentangled reward (D's logit without the policy's -tau log pi); signed
+# like logit, so with absorbing states on tasks that terminate.
 airl_reward: d
 # tau in D = exp f / (exp f + pi^tau), so AIRL's reward is f - tau log pi:
 # the weight of the policy's own entropy (the paper and reference: 1).
@@ -195,6 +203,9 @@ ppo:
 discriminator:
   hidden: [256, 256]      # reference (256, 256); one trunk with an output per (Z, Z') pair
   activation: relu
+  # f(S, Z, Z') without the action, like AIRL's state-only reward (the
+  # one that transfers to changed dynamics in AIRL's experiments).
+  state_only: false
 
 posterior:
   hidden: 64              # GRU, reference 2 layers of 64

@@ -5,9 +5,10 @@
        evaluation table with the paths of the checkpoint, the metrics CSV and
        the learning-curve PNG, and ends the launch. It also serves ~train,
        ~stop and ~evaluate, and publishes ~progress every iteration. -->
-  <arg name="task" default="hopper" doc="hopper | walker2d | ant"/>
-  <arg name="algo" default="hairl" doc="hairl | option_airl | hgail | option_gail | gail | airl | bc | hbc"/>
-  <arg name="demos" default="$(find hairl)/data/demos/$(arg task).bag" doc="demonstration bags, separated by spaces"/>
+  <arg name="task" default="hopper" doc="hopper | walker2d | antpush | ant | patrol"/>
+  <arg name="algo" default="hairl" doc="hairl | option_airl | hgail | option_gail | gail | airl | bc | hbc | ppo | option_ppo"/>
+  <arg name="demos" default="$(find hairl)/data/demos/$(arg task).bag" doc="demonstration bags, separated by spaces (not used with a reward)"/>
+  <arg name="reward" default="" doc="a run's learned reward (RUN/reward.pt) to train a fresh policy on, with algo ppo or option_ppo; no demos then"/>
   <arg name="seed" default="0" doc="seed of the whole run"/>
   <arg name="iterations" default="0" doc="learning iterations (4096 env steps each); 0: the config's (2000)"/>
   <arg name="output_root" default="$(optenv HOME /tmp)/hairl_runs" doc="where runs go when output is empty"/>
@@ -28,6 +29,7 @@
     <param name="task" value="$(arg task)"/>
     <param name="algo" value="$(arg algo)"/>
     <param name="demos" value="$(arg demos)"/>
+    <param name="reward" value="$(arg reward)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="iterations" value="$(arg iterations)"/>
     <param name="output_root" value="$(arg output_root)"/>

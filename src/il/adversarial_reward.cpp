@@ -192,14 +192,13 @@ torch::Tensor AdversarialReward::rewards(const Rollout& rollout) {
   const torch::Tensor executed = limits_.clip(rollout.actions);
   const torch::Tensor f = discriminator_->forward(
       rollout.observations, rollout.prev_options, rollout.options, executed);
-  torch::Tensor rewards =
-      reward_of(logit_of(f, rollout_policy_term(rollout, executed)));
+  // f alone (airl_reward f) leaves out the policy's term.
+  torch::Tensor rewards = reward_of(
+      rewards_logit() ? logit_of(f, rollout_policy_term(rollout, executed))
+                      : f);
   if (config_.absorbing) {
-    // A terminal step's value: the absorbing state's reward forever after.
-    const double gamma = config_.ppo.gamma;
-    rewards = rewards + rollout.terminated.to(torch::kFloat) *
-                            (gamma / (1 - gamma)) *
-                            reward_of(discriminator_->absorbing());
+    rewards = with_absorbing(rewards, rollout.terminated, config_.ppo.gamma,
+                             reward_of(discriminator_->absorbing()));
   }
   return rewards;
 }
@@ -207,6 +206,22 @@ torch::Tensor AdversarialReward::rewards(const Rollout& rollout) {
 double AdversarialReward::absorbing_reward() const {
   torch::NoGradGuard no_grad;
   return reward_of(discriminator_->absorbing()).item<double>();
+}
+
+RewardCheckpoint AdversarialReward::exported(const std::string& task,
+                                             const std::string& algo,
+                                             uint64_t training_steps) const {
+  RewardCheckpoint reward;
+  reward.task = task;
+  reward.algo = algo;
+  reward.form = exported_form();
+  reward.observation_size = policy_->observation_size();
+  reward.action_size = policy_->action_size();
+  reward.absorbing = config_.absorbing;
+  reward.training_steps = training_steps;
+  reward.discriminator = discriminator_;
+  reward.normalizer = policy_->normalizer();
+  return reward;
 }
 
 std::vector<torch::Tensor> AdversarialReward::parameters() const {
@@ -268,6 +283,9 @@ torch::Tensor AirlReward::reward_of(const torch::Tensor& logit) const {
     case AirlRewardForm::kSoftplus:
       // -log(1 - D) = softplus(logit): positive like D, unbounded above.
       return torch::softplus(logit);
+    case AirlRewardForm::kF:
+      // rewards() and absorbing_reward() pass f itself.
+      return logit;
     case AirlRewardForm::kD:
       break;
   }
@@ -275,7 +293,7 @@ torch::Tensor AirlReward::reward_of(const torch::Tensor& logit) const {
 }
 
 torch::Tensor GailReward::reward_of(const torch::Tensor& logit) const {
-  return -log_one_minus_d(logit);  // -log(1 - D)
+  return reward_of_f(RewardForm::kGail, logit);  // -log(1 - D)
 }
 
 }  // namespace hairl

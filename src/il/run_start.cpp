@@ -28,9 +28,17 @@ StartedRun start_run(const RunRequest& request) {
   if (request.iterations) config.iterations = *request.iterations;
   if (request.demo_steps) config.demo_steps = *request.demo_steps;
   if (request.threads) config.threads = *request.threads;
+  if (!request.reward.empty()) config.reward = request.reward;
   config.validate();
-  if (request.demos.empty()) {
+  const bool learns_from_demos =
+      algorithm(config.algo).imitation != Imitation::kNone;
+  if (learns_from_demos && request.demos.empty()) {
     throw std::invalid_argument("no demonstration bags given");
+  }
+  if (!learns_from_demos && !request.demos.empty()) {
+    throw std::invalid_argument(
+        "algo " + config.algo + " trains on the learned reward '" +
+        config.reward + "', not on demonstrations: give no demo bags");
   }
   const std::string output = !request.output.empty()
                                  ? request.output
@@ -38,11 +46,21 @@ StartedRun start_run(const RunRequest& request) {
                                        "_" + config.algo + "_s" +
                                        std::to_string(config.seed);
   DemoLoadReport report;
-  const Demonstrations demos =
-      load_demo_bags(request.demos, config.task, &report);
+  Demonstrations demos;
+  if (learns_from_demos) {
+    demos = load_demo_bags(request.demos, config.task, &report);
+  }
   run.warnings = report.warnings;
   run.trainer =
       std::make_unique<Trainer>(config, demos, request.models, output);
+  if (!learns_from_demos) {
+    run.description = "training " + config.algo + " on " + config.task +
+                      " (seed " + std::to_string(config.seed) + "), " +
+                      std::to_string(config.iterations) +
+                      " iterations, on the learned reward " + config.reward +
+                      ", in " + run.trainer->files().folder;
+    return run;
+  }
   const size_t episodes = run.trainer->demo_episodes();
   run.description = "training " + config.algo + " on " + config.task +
                     " (seed " + std::to_string(config.seed) + "), " +

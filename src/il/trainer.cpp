@@ -15,6 +15,7 @@
 #include "hairl/il/label_agreement.h"
 #include "hairl/io/checked_file.h"
 #include "hairl/io/checkpoint.h"
+#include "hairl/io/reward_checkpoint.h"
 #include "hairl/nn/threads.h"
 #include "hairl/rl/reward_scaler.h"
 #include "hairl/rl/segments.h"
@@ -43,11 +44,23 @@ RunFiles::RunFiles(std::string dir)
     : folder(std::move(dir)),
       state(folder + "/state.pt"),
       policy(folder + "/policy.pt"),
+      reward(folder + "/reward.pt"),
       best(folder + "/best.pt"),
       metrics(folder + "/metrics.csv"),
       curve(folder + "/curve.png"),
       config(folder + "/config.yaml"),
       result(folder + "/result.yaml") {}
+
+void Trainer::State::set_given_reward(std::string bytes,
+                                      const std::string& name) {
+  auto learned = std::make_unique<LearnedReward>(
+      reward_from_checkpoint_bytes(bytes, name));
+  learned->check_compatible(
+      name, config.task, run->collector->observation_size(),
+      run->collector->action_size(), algo.hierarchical, options());
+  given_reward = std::move(learned);
+  given_reward_bytes = std::move(bytes);
+}
 
 void Trainer::State::build() {
   algo = algorithm(config.algo);
@@ -62,12 +75,14 @@ void Trainer::State::build() {
                                  config.policy, ppo_config);
   update_threads = std::make_unique<ThreadPool>(std::min(threads, 2));
   policy()->eval();
-  if (algo.imitation == Imitation::kBc || config.bc_interleave_epochs > 0) {
+  if (algo.imitation == Imitation::kBc ||
+      (algo.imitation != Imitation::kNone && config.bc_interleave_epochs > 0)) {
     cloning = std::make_unique<BehaviourCloning>(policy(), config.bc_lr,
                                                  config.bc_minibatch);
   }
   limits = std::make_unique<ControlLimits>(*run->model);
-  if (algo.imitation != Imitation::kBc) {
+  if (algo.imitation == Imitation::kAirl ||
+      algo.imitation == Imitation::kGail) {
     reward = AdversarialReward::make(algo.imitation, config, policy(), *limits);
   }
   if (trains_posterior()) {
@@ -100,6 +115,10 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
   }
   s.build();
   const Collector& collector = *s.run->collector;
+  if (s.algo.imitation == Imitation::kNone) {
+    s.set_given_reward(read_checkpoint_file(config.reward, "reward"),
+                       config.reward);
+  }
   if (!demos.episodes.empty() &&
       (demos.task != config.task ||
        demos.observation_size != collector.observation_size() ||
@@ -111,16 +130,22 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
         config.task + " (" + std::to_string(collector.observation_size()) +
         ", " + std::to_string(collector.action_size()) + ")");
   }
-  s.demos = select_demos(demos, config.demo_steps,
-                         derive_seed(config.seed, seed_stream::kDemos),
-                         s.algo.hierarchical ? s.options() : 0,
-                         config.demo_labels == DemoLabels::kCheck, *s.limits);
+  if (s.algo.imitation == Imitation::kNone) {
+    s.demos.observations = torch::empty({0, collector.observation_size()});
+    s.demos.actions = torch::empty({0, collector.action_size()});
+  } else {
+    s.demos = select_demos(demos, config.demo_steps,
+                           derive_seed(config.seed, seed_stream::kDemos),
+                           s.algo.hierarchical ? s.options() : 0,
+                           config.demo_labels == DemoLabels::kCheck, *s.limits);
+  }
   // Behaviour cloning starts from the demos' statistics (pure BC never
   // rolls out).
-  if (s.algo.imitation == Imitation::kBc || config.bc_pretrain_epochs > 0) {
+  const bool warm_start = s.reward && config.bc_pretrain_epochs > 0;
+  if (s.algo.imitation == Imitation::kBc || warm_start) {
     s.policy()->update_normalizer(s.demos.observations);
   }
-  if (s.algo.imitation != Imitation::kBc && config.bc_pretrain_epochs > 0) {
+  if (warm_start) {
     // A warm start: behaviour cloning (EM with Viterbi for options), one
     // epoch per E-step.
     BehaviourCloning warm_start(s.policy(), config.bc_lr, config.bc_minibatch);
@@ -369,7 +394,7 @@ TrainerProgress Trainer::iterate() {
   Policy& policy = s.policy();
   policy->set_log_std_max(s.config.policy.log_std_max -
                           s.config.log_std_max_drop * progress);
-  if (!s.reward) {
+  if (s.algo.imitation == Imitation::kBc) {
     // Behaviour cloning; the first rounds label by the nearest option mean
     // (see estep.h).
     s.clone_demos(*s.cloning, s.config.bc_epochs,
@@ -389,7 +414,7 @@ TrainerProgress Trainer::iterate() {
                                        rollout.episode_returns.end(), 0.0) /
                        rollout.episode_returns.size();
     }
-    if (s.iteration % s.config.discriminator_every == 0) {
+    if (s.reward && s.iteration % s.config.discriminator_every == 0) {
       const torch::Tensor normalized = policy->normalize(s.demos.observations);
       const torch::Tensor labels =
           s.demo_options(normalized, labeling_of(s.config.e_step), p);
@@ -397,9 +422,20 @@ TrainerProgress Trainer::iterate() {
       s.reward->train(rollout, s.demos, normalized, labels, s.generator, p);
       p.time_discriminator = seconds_since(phase);
     }
-    torch::Tensor rewards = s.config.il_weight * s.reward->rewards(rollout);
+    torch::Tensor rewards;
+    if (s.reward) {
+      rewards = s.config.il_weight * s.reward->rewards(rollout);
+      if (s.config.absorbing) {
+        p.absorbing_reward = s.reward->absorbing_reward();
+      }
+    } else {
+      rewards = s.given_reward->rewards(
+          rollout, s.limits->clip(rollout.actions), ppo.gamma);
+      if (s.given_reward->checkpoint().absorbing) {
+        p.absorbing_reward = s.given_reward->absorbing_reward().item<double>();
+      }
+    }
     p.imitation_reward = rewards.mean().item<double>();
-    if (s.config.absorbing) p.absorbing_reward = s.reward->absorbing_reward();
     std::function<void()> posterior_update;
     if (s.trains_posterior()) {
       State::PosteriorStep step = s.posterior_step(rollout, p);
@@ -451,6 +487,10 @@ void Trainer::checkpoint() {
   State& s = *s_;
   s.save_state();
   save_policy(s.files.policy, s.config.task, *s.policy(), s.env_steps);
+  if (s.reward) {
+    save_reward(s.files.reward,
+                s.reward->exported(s.config.task, s.config.algo, s.env_steps));
+  }
   s.record->plot(s.config.algo + " on " + s.config.task + ", seed " +
                      std::to_string(s.config.seed),
                  s.demos.mean_return);

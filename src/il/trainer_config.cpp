@@ -19,7 +19,9 @@ const std::vector<Algorithm>& algorithms() {
       {"gail", false, Imitation::kGail, false},
       {"airl", false, Imitation::kAirl, false},
       {"bc", false, Imitation::kBc, false},
-      {"hbc", true, Imitation::kBc, false}};
+      {"hbc", true, Imitation::kBc, false},
+      {"ppo", false, Imitation::kNone, false},
+      {"option_ppo", true, Imitation::kNone, false}};
   return known;
 }
 
@@ -31,7 +33,8 @@ void require(bool ok, const std::string& message) {
 const EnumNames<Imitation>& enum_names(Imitation) {
   static const EnumNames<Imitation> names = {{Imitation::kAirl, "airl"},
                                              {Imitation::kGail, "gail"},
-                                             {Imitation::kBc, "bc"}};
+                                             {Imitation::kBc, "bc"},
+                                             {Imitation::kNone, "none"}};
   return names;
 }
 const EnumNames<EStep>& enum_names(EStep) {
@@ -48,7 +51,8 @@ const EnumNames<AirlRewardForm>& enum_names(AirlRewardForm) {
   static const EnumNames<AirlRewardForm> names = {
       {AirlRewardForm::kLogit, "logit"},
       {AirlRewardForm::kD, "d"},
-      {AirlRewardForm::kSoftplus, "softplus"}};
+      {AirlRewardForm::kSoftplus, "softplus"},
+      {AirlRewardForm::kF, "f"}};
   return names;
 }
 const EnumNames<AirlLogPi>& enum_names(AirlLogPi) {
@@ -88,6 +92,12 @@ void TrainerConfig::validate() const {
   require(a.imitation != Imitation::kBc || e_step == EStep::kViterbi,
           "e_step 'posterior' needs rollouts to train the posterior on; " +
               algo + " collects none: use e_step 'viterbi'");
+  require(a.imitation != Imitation::kNone || !reward.empty(),
+          "algo " + algo +
+              " trains on a learned reward: set reward to a run's reward.pt");
+  require(a.imitation == Imitation::kNone || reward.empty(),
+          "reward '" + reward + "' is for algo ppo or option_ppo; " + algo +
+              " learns its own reward from demos: leave reward empty");
   require(airl_temperature > 0, "airl_temperature must be positive");
   require(airl_option_temperature >= 0, "airl_option_temperature must be >= 0");
   require(argmax_option_envs >= 0 && argmax_option_envs < ppo.envs,

@@ -20,6 +20,9 @@ void Trainer::State::save_state() const {
   archive.write("torch_rng", generator.get_state());
   run->save(archive);
   if (reward) reward->save(archive);
+  if (given_reward) {
+    archive.write("given_reward", c10::IValue(given_reward_bytes));
+  }
   if (posterior) {
     torch::serialize::OutputArchive module;
     posterior->save(module);
@@ -46,6 +49,11 @@ void Trainer::State::load_state(torch::serialize::InputArchive& archive) {
   run->load(archive);
   policy()->eval();
   if (reward) reward->load(archive);
+  if (algo.imitation == Imitation::kNone) {
+    c10::IValue bytes;
+    archive.read("given_reward", bytes);
+    set_given_reward(bytes.toStringRef(), files.state + ": given_reward");
+  }
   if (posterior) {
     torch::serialize::InputArchive module;
     archive.read("posterior", module);

@@ -35,8 +35,12 @@ struct Trainer::State {
   std::string model_dir;
   std::unique_ptr<PpoRun> run;
   std::unique_ptr<ControlLimits> limits;  // the control range
-  // The adversarial algos' reward; null for behaviour cloning.
+  // The adversarial algos' reward; null for the others.
   std::unique_ptr<AdversarialReward> reward;
+  // ppo's and option_ppo's reward (TrainerConfig::reward), and its file's
+  // bytes, kept in the state so that a resume needs no file beside it.
+  std::unique_ptr<LearnedReward> given_reward;
+  std::string given_reward_bytes;
   // bc and hbc, and the adversarial algos' interleaved cloning.
   std::unique_ptr<BehaviourCloning> cloning;
   Posterior posterior{nullptr};
@@ -65,8 +69,12 @@ struct Trainer::State {
            (algo.directed_info || config.e_step == EStep::kPosterior);
   }
 
-  // Everything but the demos and the step counters, from the configuration.
+  // Everything but the demos, the given reward and the step counters, from
+  // the configuration.
   void build();
+  // The given reward from a reward file's bytes (`name` for messages);
+  // throws CheckpointError for a damaged one or one that does not fit.
+  void set_given_reward(std::string bytes, const std::string& name);
   torch::Tensor demo_options(const torch::Tensor& normalized,
                              DemoLabeling labeling, TrainerProgress& p);
   // `epochs` of behaviour cloning by `cloning` on the demos labelled by

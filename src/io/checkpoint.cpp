@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "archive_values.h"
 #include "hairl/core/config.h"
 #include "hairl/core/text.h"
 
@@ -11,27 +12,8 @@ namespace hairl {
 
 namespace {
 constexpr const char* kKind = "policy";
+constexpr const char* kWhat = "policy checkpoint";
 
-template <class T>
-T read_value(torch::serialize::InputArchive& archive, const std::string& path,
-             const char* key) {
-  c10::IValue value;
-  bool found = false;
-  try {
-    found = archive.try_read(key, value);
-  } catch (const std::exception&) {
-  }
-  if (!found) {
-    throw CheckpointError("checkpoint '" + path + "' has no '" + key +
-                          "' entry: not a complete hairl policy checkpoint");
-  }
-  try {
-    return value.to<T>();
-  } catch (const c10::Error&) {
-    throw CheckpointError("checkpoint '" + path + "': entry '" + key +
-                          "' has the wrong type");
-  }
-}
 PolicyCheckpoint read_checkpoint(const std::string& data,
                                  const std::string& path) {
   const std::string payload =
@@ -39,17 +21,18 @@ PolicyCheckpoint read_checkpoint(const std::string& data,
   torch::serialize::InputArchive archive;
   archive.load_from(payload.data(), payload.size());
   PolicyCheckpoint checkpoint;
-  checkpoint.task = read_value<std::string>(archive, path, "task");
+  checkpoint.task = read_value<std::string>(archive, path, "task", kWhat);
   const int64_t observation_size =
-      read_value<int64_t>(archive, path, "observation_size");
-  const int64_t action_size = read_value<int64_t>(archive, path, "action_size");
+      read_value<int64_t>(archive, path, "observation_size", kWhat);
+  const int64_t action_size =
+      read_value<int64_t>(archive, path, "action_size", kWhat);
   checkpoint.training_steps = static_cast<uint64_t>(
-      read_value<int64_t>(archive, path, "training_steps"));
+      read_value<int64_t>(archive, path, "training_steps", kWhat));
   PolicyConfig config;
   try {
-    read_config(Config::from_string(
-                    read_value<std::string>(archive, path, "policy_config"),
-                    path + ": policy_config"),
+    read_config(Config::from_string(read_value<std::string>(
+                                        archive, path, "policy_config", kWhat),
+                                    path + ": policy_config"),
                 config);
     checkpoint.policy = make_policy(static_cast<int>(observation_size),
                                     static_cast<int>(action_size), config);
@@ -58,38 +41,7 @@ PolicyCheckpoint read_checkpoint(const std::string& data,
         "checkpoint '" + path +
         "' has an invalid network configuration: " + e.what());
   }
-  // Module::load replaces tensors whatever their shapes: check them.
-  std::vector<std::pair<std::string, std::vector<int64_t>>> shapes;
-  for (const auto& item : checkpoint.policy->named_parameters()) {
-    shapes.emplace_back(item.key(), item.value().sizes().vec());
-  }
-  for (const auto& item : checkpoint.policy->named_buffers()) {
-    shapes.emplace_back(item.key(), item.value().sizes().vec());
-  }
-  try {
-    torch::serialize::InputArchive weights;
-    archive.read("policy", weights);
-    checkpoint.policy->load(weights);
-    auto loaded = checkpoint.policy->named_parameters();
-    auto buffers = checkpoint.policy->named_buffers();
-    for (const auto& [name, shape] : shapes) {
-      const torch::Tensor* t = loaded.find(name);
-      if (t == nullptr) t = buffers.find(name);
-      if (t == nullptr || t->sizes().vec() != shape) {
-        throw CheckpointError("checkpoint '" + path +
-                              "': the weights do not match its network "
-                              "configuration ('" +
-                              name + "' differs)");
-      }
-    }
-  } catch (const CheckpointError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw CheckpointError("checkpoint '" + path +
-                          "': the weights do not match its network "
-                          "configuration or are damaged (" +
-                          first_line(e.what()) + ")");
-  }
+  load_module(archive, path, "policy", *checkpoint.policy);
   checkpoint.policy->eval();
   return checkpoint;
 }

@@ -23,12 +23,12 @@ void DiscriminatorConfig::validate() const {
 DiscriminatorImpl::DiscriminatorImpl(int observation_size, int action_size,
                                      int options,
                                      const DiscriminatorConfig& config)
-    : options_(options) {
+    : config_(config), options_(options) {
   config.validate();
   const int outputs = options > 0 ? (options + 1) * options : 1;
   network_ = register_module(
-      "network", Mlp(observation_size + action_size, config.hidden, outputs,
-                     config.activation));
+      "network", Mlp(observation_size + (config.state_only ? 0 : action_size),
+                     config.hidden, outputs, config.activation));
   absorbing_ = register_parameter("absorbing", torch::zeros({}));
 }
 
@@ -36,8 +36,8 @@ torch::Tensor DiscriminatorImpl::forward(const torch::Tensor& normalized,
                                          const torch::Tensor& prev_option,
                                          const torch::Tensor& option,
                                          const torch::Tensor& action) {
-  const torch::Tensor all =
-      network_->forward(torch::cat({normalized, action}, -1));
+  const torch::Tensor all = network_->forward(
+      config_.state_only ? normalized : torch::cat({normalized, action}, -1));
   if (options_ == 0) return all.squeeze(-1);
   const torch::Tensor pair = prev_option * options_ + option;
   return all.gather(-1, pair.unsqueeze(-1)).squeeze(-1);

@@ -78,11 +78,21 @@ PolicyImpl::PolicyImpl(int observation_size, int action_size,
   obs_count_ = register_buffer("obs_count", torch::zeros({1}, torch::kDouble));
 }
 
-torch::Tensor PolicyImpl::normalize(const torch::Tensor& observations) const {
-  const torch::Tensor std = (obs_var_ + kNormalizerEpsilon).sqrt();
-  return ((observations.to(torch::kDouble) - obs_mean_) / std)
+torch::Tensor ObservationNormalizer::normalize(
+    const torch::Tensor& observations) const {
+  const torch::Tensor std = (var + kNormalizerEpsilon).sqrt();
+  return ((observations.to(torch::kDouble) - mean) / std)
       .clamp(-kNormalizedClip, kNormalizedClip)
       .to(torch::kFloat);
+}
+
+torch::Tensor PolicyImpl::normalize(const torch::Tensor& observations) const {
+  return ObservationNormalizer{obs_mean_, obs_var_, obs_count_}.normalize(
+      observations);
+}
+
+ObservationNormalizer PolicyImpl::normalizer() const {
+  return {obs_mean_.clone(), obs_var_.clone(), obs_count_.clone()};
 }
 
 void PolicyImpl::update_normalizer(const torch::Tensor& observations) {

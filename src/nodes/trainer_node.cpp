@@ -41,6 +41,7 @@ std::string models_dir() { return ros::package::getPath("hairl") + "/models"; }
 struct RunDefaults {
   std::string task, algo;
   std::vector<std::string> demos;
+  std::string reward;
   int64_t seed = 0;
   int iterations = 0;
 };
@@ -68,6 +69,7 @@ class Training {
     if (pnh.hasParam("demos") && !pnh.getParam("demos", defaults_.demos)) {
       defaults_.demos = split(hairl::param<std::string>(pnh, "demos", ""));
     }
+    defaults_.reward = hairl::param<std::string>(pnh, "reward", "");
     output_root_ = hairl::param<std::string>(pnh, "output_root", "hairl_runs");
     eval_episodes_ = hairl::param(pnh, "eval_episodes", 0);
     if (eval_episodes_ < 0 || eval_episodes_ > hairl::kMaxEvaluationEpisodes) {
@@ -154,7 +156,11 @@ class Training {
     run.config_file = config_path_;
     run.task = req.task.empty() ? defaults_.task : req.task;
     run.algo = req.algo.empty() ? defaults_.algo : req.algo;
-    run.demos = req.demos.empty() ? defaults_.demos : req.demos;
+    run.reward = req.reward.empty() ? defaults_.reward : req.reward;
+    // A run on a learned reward takes no demos: ~demos does not apply.
+    run.demos = !req.demos.empty()   ? req.demos
+                : run.reward.empty() ? defaults_.demos
+                                     : std::vector<std::string>();
     run.seed = static_cast<uint64_t>(req.seed >= 0 ? req.seed : defaults_.seed);
     const int iterations =
         req.iterations > 0 ? req.iterations : defaults_.iterations;

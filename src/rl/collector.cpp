@@ -54,7 +54,7 @@ Rollout Collector::collect(PolicyImpl& policy, int steps,
                                     argmax_envs(slice, argmax_option_envs));
   });
   SliceRollout all = join_slices(parts);
-  if (update_normalizer) policy.update_normalizer(all.raw_observations);
+  if (update_normalizer) policy.update_normalizer(all.rollout.raw_observations);
   return std::move(all.rollout);
 }
 

@@ -199,7 +199,7 @@ SliceRollout RolloutSlice::collect(PolicyImpl& policy, int steps,
         torch::where(done, torch::full({envs}, n, torch::kLong), a.option);
   }
   const int64_t total = static_cast<int64_t>(rows);
-  out.raw_observations = torch::cat(raws);
+  r.raw_observations = torch::cat(raws);
   r.observations = torch::cat(obs);
   r.prev_options = torch::cat(prev);
   r.options = torch::cat(opt);
@@ -345,9 +345,6 @@ SliceRollout join_slices(const std::vector<SliceRollout>& slices) {
     first_env += s.rollout.envs;
   }
   r.envs = first_env;
-  std::vector<torch::Tensor> raw;
-  for (const SliceRollout& s : slices) raw.push_back(s.raw_observations);
-  out.raw_observations = interleave(raw, steps);
   for (const RolloutTensor& t : rollout_tensors()) {
     std::vector<torch::Tensor> parts;
     for (const SliceRollout& s : slices) parts.push_back(s.rollout.*t.field);

@@ -58,7 +58,6 @@ std::string encode_slice_rollout(const SliceRollout& s) {
   for (const RolloutTensor& t : rollout_tensors()) {
     archive.write(t.name, r.*t.field);
   }
-  archive.write("raw_observations", s.raw_observations);
   archive.write(
       "episode_returns",
       torch::from_blob(const_cast<double*>(r.episode_returns.data()),
@@ -86,7 +85,6 @@ SliceRollout decode_slice_rollout(const std::string& bytes) {
     for (const RolloutTensor& t : rollout_tensors()) {
       archive.read(t.name, r.*t.field);
     }
-    archive.read("raw_observations", s.raw_observations);
     archive.read("episode_returns", returns);
     archive.read("episode_lengths", lengths);
     archive.read("episode_end_step", end_step);

@@ -4,6 +4,8 @@
 //   hairl_train CONFIG.yaml OUTPUT_DIR --demos BAG [BAG...] [--algo A]
 //               [--task T] [--seed N] [--iterations N] [--demo-steps N]
 //               [--threads N|auto] [--models DIR]
+//   hairl_train CONFIG.yaml OUTPUT_DIR --algo ppo|option_ppo
+//               --reward REWARD.pt [...]
 //   hairl_train --resume OUTPUT_DIR [--iterations N] [--models DIR]
 //
 // --iterations on --resume changes the run's budget (a finished run goes
@@ -31,6 +33,8 @@ int usage() {
                "usage: hairl_train CONFIG.yaml OUTPUT_DIR --demos BAG [BAG...] "
                "[--algo A] [--task T] [--seed N] [--iterations N] "
                "[--demo-steps N] [--threads N|auto] [--models DIR]\n"
+               "       hairl_train CONFIG.yaml OUTPUT_DIR --algo "
+               "ppo|option_ppo --reward REWARD.pt [...]\n"
                "       hairl_train --resume OUTPUT_DIR [--iterations N] "
                "[--models DIR]\n");
   return 2;
@@ -86,6 +90,8 @@ int main(int argc, char** argv) {
         const std::string& value = args[i + 1];
         if (flag == "--algo") {
           request.algo = value;
+        } else if (flag == "--reward") {
+          request.reward = value;
         } else if (flag == "--task") {
           request.task = value;
         } else if (flag == "--seed") {
@@ -105,7 +111,7 @@ int main(int argc, char** argv) {
         }
         i += 2;
       }
-      if (request.demos.empty()) return usage();
+      if (request.demos.empty() && request.reward.empty()) return usage();
     }
     hairl::StartedRun run = hairl::start_run(request);
     for (const std::string& w : run.warnings) {

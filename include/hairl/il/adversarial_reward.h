@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "hairl/il/learned_reward.h"
 #include "hairl/il/progress.h"
 #include "hairl/il/trainer_config.h"
 #include "hairl/nn/discriminator.h"
@@ -48,6 +49,12 @@ class AdversarialReward {
   // The learned reward of the absorbing state (TrainerConfig::absorbing).
   double absorbing_reward() const;
 
+  // The reward as learned so far, as a product of the run (reward.pt) of
+  // `algo` on `task` after `training_steps` steps: f, with the policy's
+  // observation normaliser, which f sees observations through.
+  RewardCheckpoint exported(const std::string& task, const std::string& algo,
+                            uint64_t training_steps) const;
+
   std::vector<torch::Tensor> parameters() const;
   // The discriminator and its optimiser, for a run's state.
   void save(torch::serialize::OutputArchive& archive) const;
@@ -65,6 +72,10 @@ class AdversarialReward {
       const Rollout& rollout, const torch::Tensor& executed) const = 0;
   // The policy's reward for D's logit.
   virtual torch::Tensor reward_of(const torch::Tensor& logit) const = 0;
+  // What the exported reward makes of f.
+  virtual RewardForm exported_form() const = 0;
+  // Whether the policy's reward is made of D's logit (true) or of f alone.
+  virtual bool rewards_logit() const { return true; }
 
   const TrainerConfig config_;
   Policy policy_;
@@ -76,7 +87,8 @@ class AdversarialReward {
 };
 
 // AIRL's: the logit f - (tau_H log pi_H + tau log pi_L), its reward the
-// logit, sigmoid(logit) or softplus(logit) (airl_reward).
+// logit, sigmoid(logit), softplus(logit) or f alone (airl_reward); its
+// exported reward is f.
 class AirlReward : public AdversarialReward {
  public:
   AirlReward(const TrainerConfig& config, Policy policy,
@@ -91,6 +103,10 @@ class AirlReward : public AdversarialReward {
   torch::Tensor rollout_policy_term(
       const Rollout& rollout, const torch::Tensor& executed) const override;
   torch::Tensor reward_of(const torch::Tensor& logit) const override;
+  RewardForm exported_form() const override { return RewardForm::kF; }
+  bool rewards_logit() const override {
+    return config_.airl_reward != AirlRewardForm::kF;
+  }
   // tau_H log pi_H + tau log pi_L for samples whose log pi_L of the sampled
   // action is `log_prob_low`; with airl_log_pi "executed", log pi_L is that
   // of the `executed` action under the policy's Gaussian instead.
@@ -101,7 +117,7 @@ class AirlReward : public AdversarialReward {
                             const torch::Tensor& executed) const;
 };
 
-// GAIL's: the logit f, its reward -log(1 - D).
+// GAIL's: the logit f, its reward (and its exported reward) -log(1 - D).
 class GailReward : public AdversarialReward {
  public:
   GailReward(const TrainerConfig& config, Policy policy,
@@ -119,6 +135,7 @@ class GailReward : public AdversarialReward {
     return {};
   }
   torch::Tensor reward_of(const torch::Tensor& logit) const override;
+  RewardForm exported_form() const override { return RewardForm::kGail; }
 };
 
 }  // namespace hairl

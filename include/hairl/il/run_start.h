@@ -21,7 +21,8 @@ struct RunRequest {
   std::optional<int> iterations;  // on a resume: a new budget
   std::optional<int64_t> demo_steps;
   std::optional<ThreadCount> threads;
-  std::vector<std::string> demos;  // bags
+  std::vector<std::string> demos;  // bags (none for ppo and option_ppo)
+  std::string reward;              // the learned reward of ppo and option_ppo
   // A fresh run's folder (empty: output_root/TASK_ALGO_sSEED), or, with
   // resume, the run to continue from its last checkpoint.
   std::string output, output_root;

@@ -7,7 +7,8 @@
 // the discriminator (AIRL: log D - log(1 - D); GAIL: -log(1 - D)) plus the
 // directed-information bonus of the posterior, trained on the rollout's own
 // options; two-level PPO. Behaviour cloning replaces all of that with
-// maximum likelihood on the (labelled) demos.
+// maximum likelihood on the (labelled) demos; ppo and option_ppo keep the
+// rollouts and PPO only, rewarded by a reward learned before.
 #pragma once
 
 #include <atomic>
@@ -30,14 +31,17 @@ class SliceDispatcher;
 // The files of a run folder.
 struct RunFiles {
   explicit RunFiles(std::string folder);
-  std::string folder, state, policy, best, metrics, curve, config, result;
+  std::string folder, state, policy, reward, best, metrics, curve, config,
+      result;
 };
 
 class Trainer {
  public:
   // A fresh run in `output_dir` (created; an existing run there is refused:
   // resume it instead). Throws std::invalid_argument for demos that do not
-  // fit the task or a bad configuration.
+  // fit the task or a bad configuration, CheckpointError for a learned
+  // reward (`config.reward`) that cannot be read or does not fit. ppo and
+  // option_ppo take no demos.
   Trainer(const TrainerConfig& config, const Demonstrations& demos,
           const std::string& model_dir, const std::string& output_dir);
   // Continues the run saved in `output_dir` from its last checkpoint.
@@ -58,7 +62,8 @@ class Trainer {
   void set_slice_dispatcher(SliceDispatcher* dispatcher);
   // One iteration; checkpoints when due and after the last iteration.
   TrainerProgress iterate();
-  // Writes the state (resumable), the current policy and the curve.
+  // Writes the state (resumable), the current policy, the learned reward
+  // (the adversarial algos) and the curve.
   void checkpoint();
 
   const TrainerConfig& config() const;

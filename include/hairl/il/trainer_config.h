@@ -14,8 +14,9 @@
 namespace hairl {
 
 // How an algo imitates: an adversarial reward (AIRL's or GAIL's) or
-// behaviour cloning.
-enum class Imitation { kAirl, kGail, kBc };
+// behaviour cloning; or not at all: reinforcement learning on a reward
+// learned before (TrainerConfig::reward).
+enum class Imitation { kAirl, kGail, kBc, kNone };
 const EnumNames<Imitation>& enum_names(Imitation);
 
 // What an `algo` name means.
@@ -38,8 +39,9 @@ const EnumNames<EStep>& enum_names(EStep);
 enum class DemoLabels { kUse, kCheck };
 const EnumNames<DemoLabels>& enum_names(DemoLabels);
 // The policy's AIRL reward for the logit f - log pi: the logit itself,
-// D = sigmoid(logit), or softplus(logit) = -log(1 - D).
-enum class AirlRewardForm { kLogit, kD, kSoftplus };
+// D = sigmoid(logit), or softplus(logit) = -log(1 - D); or f alone, AIRL's
+// disentangled reward, without the policy's -log pi.
+enum class AirlRewardForm { kLogit, kD, kSoftplus, kF };
 const EnumNames<AirlRewardForm>& enum_names(AirlRewardForm);
 // The low level's log pi in AIRL's D (TrainerConfig::airl_log_pi).
 enum class AirlLogPi { kSampled, kExecuted };
@@ -56,6 +58,9 @@ struct TrainerConfig {
   int iterations = 2000;
   // Whole demo episodes, shuffled by seed, until this many steps (0: all).
   uint64_t demo_steps = 1000;
+  // The learned reward (a run's reward.pt) that algo ppo or option_ppo
+  // trains on, without demos; empty for the other algos.
+  std::string reward;
   EStep e_step = EStep::kViterbi;
   // Demos annotated with options: "use" trains on their labels (no E-step);
   // "check" runs the E-step as on unannotated demos and scores its labels
@@ -145,6 +150,7 @@ struct TrainerConfig {
     v("seed", seed);
     v("iterations", iterations);
     v("demo_steps", demo_steps);
+    v("reward", reward);
     v("e_step", e_step);
     v("demo_labels", demo_labels);
     v("il_weight", il_weight);

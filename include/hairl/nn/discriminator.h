@@ -23,11 +23,15 @@ namespace hairl {
 struct DiscriminatorConfig {
   std::vector<int> hidden = {256, 256};
   Activation activation = Activation::kRelu;
+  // f(S, Z, Z') without the action: a reward of states and option choices
+  // only, like AIRL's state-only reward (what transfers to new dynamics).
+  bool state_only = false;
 
   template <class V>
   void visit(V& v) {
     v("hidden", hidden);
     v("activation", activation);
+    v("state_only", state_only);
   }
   void validate() const;
 };
@@ -53,8 +57,10 @@ class DiscriminatorImpl : public torch::nn::Module {
   torch::Tensor absorbing() const { return absorbing_; }
 
   int options() const { return options_; }
+  const DiscriminatorConfig& config() const { return config_; }
 
  private:
+  DiscriminatorConfig config_;
   int options_;
   Mlp network_{nullptr};
   torch::Tensor absorbing_;

@@ -71,6 +71,16 @@ struct GaussianParams {
   torch::Tensor log_std;  // (B, A)
 };
 
+// Observation statistics as a policy keeps them (running mean and variance
+// of the raw observations, and their count), apart from the policy: for
+// what must see observations as the policy saw them (a learned reward).
+struct ObservationNormalizer {
+  torch::Tensor mean, var;  // (D) double
+  torch::Tensor count;      // (1) double
+  // clamp((obs - mean) / std, -10, 10), float.
+  torch::Tensor normalize(const torch::Tensor& observations) const;
+};
+
 class PolicyImpl : public torch::nn::Module {
  public:
   PolicyImpl(int observation_size, int action_size, PolicyConfig config);
@@ -93,6 +103,8 @@ class PolicyImpl : public torch::nn::Module {
   // policy's state (saved with it): clamp((obs - mean) / std, -10, 10).
   torch::Tensor normalize(const torch::Tensor& observations) const;
   void update_normalizer(const torch::Tensor& observations);
+  // A copy of the statistics.
+  ObservationNormalizer normalizer() const;
 
   // log pi_theta(. | S, Z_prev) as logits over the N options, (B, N);
   // prev_option (B, long) may be N, the dummy initial option.

@@ -1,5 +1,6 @@
 // A batch of on-policy experience: T steps of B environments, flattened
-// time-major (row t * B + b), as the policy saw it (normalised observations).
+// time-major (row t * B + b), as the policy saw it (normalised observations)
+// and as the environments gave it.
 #pragma once
 
 #include <torch/types.h>
@@ -12,6 +13,9 @@ struct Rollout {
   int steps = 0;               // T
   int envs = 0;                // B
   torch::Tensor observations;  // (T*B, D) normalised, float
+  // (T*B, D) float, before normalisation: for the normaliser's update after
+  // the rollout and for rewards with a normaliser of their own.
+  torch::Tensor raw_observations;
   torch::Tensor prev_options;  // (T*B) long; N marks an episode's first step
   torch::Tensor options;       // (T*B) long
   // (T*B) bool: the high level drew this option; false where it was the
@@ -46,6 +50,7 @@ struct RolloutTensor {
 inline const std::vector<RolloutTensor>& rollout_tensors() {
   static const std::vector<RolloutTensor> tensors = {
       {"observations", &Rollout::observations, true},
+      {"raw_observations", &Rollout::raw_observations, true},
       {"prev_options", &Rollout::prev_options, true},
       {"options", &Rollout::options, true},
       {"options_sampled", &Rollout::options_sampled, true},

@@ -23,12 +23,10 @@ class OutputArchive;
 namespace hairl {
 
 // What one slice collected: its rows of the batch's Rollout (envs = the
-// slice's size), the observations before normalisation (for the
-// normaliser's update after the rollout), and where each finished episode
-// ended, so the batch lists episodes in (step, environment) order.
+// slice's size) and where each finished episode ended, so the batch lists
+// episodes in (step, environment) order.
 struct SliceRollout {
   Rollout rollout;
-  torch::Tensor raw_observations;     // (T*b, D) float
   std::vector<int> episode_end_step;  // per finished episode
   std::vector<int> episode_env;       // its environment within the slice
 };

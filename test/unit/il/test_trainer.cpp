@@ -258,12 +258,26 @@ TEST(Trainer, TheDAndFGateTrainsFWhileLogPiAloneSeparates) {
 
 TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  const auto run_dir = [](const std::string& algo) {
+    return (std::filesystem::temp_directory_path() /
+            ("hairl_test_algo_" + algo))
+        .string();
+  };
   for (const std::string& algo : algorithm_names()) {
     SCOPED_TRACE(algo);
     TrainerConfig config = tiny_config(algo);
     config.iterations = 2;
+    const Imitation imitation = algorithm(algo).imitation;
+    const bool adversarial =
+        imitation == Imitation::kAirl || imitation == Imitation::kGail;
+    // ppo and option_ppo train on rewards the runs before them learned.
+    if (imitation == Imitation::kNone) {
+      config.reward = run_dir(algo == "ppo" ? "airl" : "hairl") + "/reward.pt";
+    }
     const std::string dir = fresh_dir("algo_" + algo);
-    Trainer trainer(config, demos, HAIRL_MODEL_DIR, dir);
+    Trainer trainer(config,
+                    imitation == Imitation::kNone ? Demonstrations() : demos,
+                    HAIRL_MODEL_DIR, dir);
     std::atomic<bool> stop{false};
     int calls = 0;
     run_training(trainer, stop, [&](const TrainerProgress& p) {
@@ -278,7 +292,7 @@ TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
       EXPECT_TRUE(std::isfinite(p.ppo.loss_low));
       EXPECT_TRUE(std::isfinite(p.ppo.loss_value));
       if (p.iteration == 1) {
-        EXPECT_TRUE(std::isfinite(p.expert_accuracy));
+        EXPECT_EQ(std::isfinite(p.expert_accuracy), adversarial);
         EXPECT_TRUE(std::isfinite(p.imitation_reward));
       }
     });
@@ -289,6 +303,8 @@ TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
           trainer.files().metrics, trainer.files().config}) {
       EXPECT_TRUE(std::filesystem::exists(file)) << file;
     }
+    // The adversarial algos' learned reward, a product of the run.
+    EXPECT_EQ(std::filesystem::exists(trainer.files().reward), adversarial);
     EXPECT_EQ(trainer.policy()->num_options(),
               algorithm(algo).hierarchical ? 4 : 1);
     // An option policy's report has the sampled-options figures beside the

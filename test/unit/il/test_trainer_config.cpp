@@ -33,8 +33,8 @@ TEST(TrainerConfig, NamedSettingsReadAsTheirValues) {
   EXPECT_EQ(read_refusal("demo_labels: ignore"),
             "t.yaml: demo_labels is 'ignore'; expected 'use' or 'check'");
   EXPECT_EQ(read_refusal("airl_reward: exp"),
-            "t.yaml: airl_reward is 'exp'; expected 'logit', 'd' or "
-            "'softplus'");
+            "t.yaml: airl_reward is 'exp'; expected 'logit', 'd', 'softplus' "
+            "or 'f'");
   EXPECT_NE(read_refusal("airl_log_pi: clipped")
                 .find("airl_log_pi is 'clipped'; expected 'sampled' or "
                       "'executed'"),
@@ -82,6 +82,19 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   c.algo = "hbc";  // BC has no rollouts to train the posterior on
   c.e_step = EStep::kPosterior;
   EXPECT_NE(refusal(c).find("use e_step 'viterbi'"), std::string::npos);
+  // A learned reward is for ppo and option_ppo, and they need one.
+  c = TrainerConfig();
+  c.algo = "option_ppo";
+  EXPECT_NE(refusal(c).find("set reward to a run's reward.pt"),
+            std::string::npos);
+  c.reward = "run/reward.pt";
+  EXPECT_EQ(refusal(c), "");
+  c.algo = "hairl";
+  EXPECT_NE(refusal(c).find("learns its own reward from demos"),
+            std::string::npos);
+  EXPECT_EQ(
+      read_trainer_config(Config::from_string("airl_reward: f")).airl_reward,
+      AirlRewardForm::kF);
   c = TrainerConfig();
   c.final_episodes = 0;
   EXPECT_THROW(c.validate(), std::invalid_argument);

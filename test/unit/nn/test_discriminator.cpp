@@ -57,6 +57,27 @@ TEST(Discriminator, HasOneOutputPerOptionPair) {
       torch::IntArrayRef({2}));
 }
 
+TEST(Discriminator, AStateOnlyOneIgnoresTheAction) {
+  torch::manual_seed(0);
+  DiscriminatorConfig config;
+  config.state_only = true;
+  Discriminator d(3, 2, 4, config);
+  const torch::Tensor obs = torch::randn({1, 3}).expand({2, 3});
+  const torch::Tensor act = torch::randn({2, 2});
+  const torch::Tensor f =
+      d->forward(obs, torch::tensor({4, 4}), torch::tensor({1, 1}), act);
+  EXPECT_EQ(f[0].item<float>(), f[1].item<float>());
+  // The options still count.
+  EXPECT_NE(
+      d->forward(obs, torch::tensor({4, 0}), torch::tensor({1, 1}), act)[1]
+          .item<float>(),
+      f[1].item<float>());
+  Discriminator with_actions(3, 2, 4, DiscriminatorConfig());
+  const torch::Tensor g = with_actions->forward(obs, torch::tensor({4, 4}),
+                                                torch::tensor({1, 1}), act);
+  EXPECT_NE(g[0].item<float>(), g[1].item<float>());
+}
+
 // The best-threshold accuracy against a sweep over every threshold, with
 // ties (scores from a few values), and its special cases.
 TEST(Discriminator, BestThresholdAccuracyMatchesASweepOverThresholds) {

@@ -70,6 +70,14 @@ const ReadmeCommand kReadmeCommands[] = {
      "2 --demo-steps 1000 --threads 1"},
     {"hairl_train --resume OUTPUT [--iterations N]",
      "hairl_train --resume {tmp}/run --iterations 4"},
+    {"hairl_reward info REWARD.pt", "hairl_reward info {tmp}/run/reward.pt"},
+    {"hairl_reward eval REWARD.pt BAG... [--policy POLICY.pt]",
+     "hairl_reward eval {tmp}/run/reward.pt data/demos/hopper.bag --policy "
+     "{tmp}/run/policy.pt"},
+    {"hairl_train CONFIG OUTPUT --algo option_ppo --reward REWARD.pt [--task "
+     "T] [--seed N] [--iterations N]",
+     "hairl_train test/data/train_tiny.yaml {tmp}/ppo --algo option_ppo "
+     "--reward {tmp}/run/reward.pt --task hopper --seed 1 --iterations 2"},
     {"hairl_evaluate POLICY.pt [--episodes N] [--seed N] [--sampled | "
      "--sampled-options] [--bag OUT]",
      "hairl_evaluate {tmp}/run/policy.pt --episodes 2 --seed 1 --sampled "
@@ -146,7 +154,7 @@ TEST(Tools, EveryCommandLineTheReadmeWritesRuns) {
   EXPECT_EQ(tools, (std::set<std::string>{
                        "hairl_train", "hairl_evaluate", "train_expert",
                        "compose_antpush_expert", "hairl_import", "hairl_demos",
-                       "hairl_render"}));
+                       "hairl_render", "hairl_reward"}));
   for (const std::string& tool : tools) {  // bare: its usage, exit 2
     const test::CommandResult bare = test::run_command(tool + " 2>&1");
     EXPECT_TRUE(WIFEXITED(bare.status)) << tool << ": " << bare.output;

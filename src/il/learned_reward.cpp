@@ -1,0 +1,184 @@
+#include "hairl/il/learned_reward.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "hairl/il/estep.h"
+#include "hairl/rl/control_limits.h"
+#include "hairl/rl/rollout.h"
+#include "hairl/rl/segments.h"
+
+namespace hairl {
+
+LearnedReward::LearnedReward(RewardCheckpoint checkpoint)
+    : checkpoint_(std::move(checkpoint)) {}
+
+void LearnedReward::check_compatible(const std::string& name,
+                                     const std::string& task,
+                                     int observation_size, int action_size,
+                                     bool option_policy, int options) const {
+  const RewardCheckpoint& r = checkpoint_;
+  if (r.task != task || r.observation_size != observation_size ||
+      r.action_size != action_size) {
+    throw CheckpointError("reward '" + name + "' is for " + r.task + " (" +
+                          std::to_string(r.observation_size) +
+                          " observations, " + std::to_string(r.action_size) +
+                          " actions); expected " + task + " (" +
+                          std::to_string(observation_size) + " observations, " +
+                          std::to_string(action_size) + " actions)");
+  }
+  if (r.options() > 0 && (!option_policy || options != r.options())) {
+    throw CheckpointError(
+        "reward '" + name + "' is defined over " + std::to_string(r.options()) +
+        " options (f(S, Z, Z', A), learned by " + r.algo + "); expected " +
+        (option_policy ? "a policy of " + std::to_string(options) + " options"
+                       : std::string("a flat policy")) +
+        ": train it with algo option_ppo and policy.options " +
+        std::to_string(r.options()));
+  }
+}
+
+torch::Tensor LearnedReward::step_rewards(const torch::Tensor& raw_observations,
+                                          const torch::Tensor& prev_options,
+                                          const torch::Tensor& options,
+                                          const torch::Tensor& executed) const {
+  torch::NoGradGuard no_grad;
+  Discriminator discriminator = checkpoint_.discriminator;  // shares it
+  const torch::Tensor f =
+      discriminator->forward(checkpoint_.normalizer.normalize(raw_observations),
+                             prev_options, options, executed);
+  return reward_of_f(checkpoint_.form, f);
+}
+
+torch::Tensor LearnedReward::absorbing_reward() const {
+  torch::NoGradGuard no_grad;
+  if (!checkpoint_.absorbing) return torch::zeros({});
+  return reward_of_f(checkpoint_.form, checkpoint_.discriminator->absorbing());
+}
+
+torch::Tensor LearnedReward::rewards(const Rollout& rollout,
+                                     const torch::Tensor& executed,
+                                     double gamma) const {
+  const torch::Tensor steps =
+      step_rewards(rollout.raw_observations, rollout.prev_options,
+                   rollout.options, executed);
+  if (!checkpoint_.absorbing) return steps;
+  return with_absorbing(steps, rollout.terminated, gamma, absorbing_reward());
+}
+
+std::vector<EpisodeScore> score_episodes(const LearnedReward& reward,
+                                         const Demonstrations& demos,
+                                         const ControlLimits& limits,
+                                         PolicyImpl* labeller) {
+  const RewardCheckpoint& r = reward.checkpoint();
+  if (demos.task != r.task || demos.observation_size != r.observation_size ||
+      demos.action_size != r.action_size) {
+    throw CheckpointError("the reward is for " + r.task + " (" +
+                          std::to_string(r.observation_size) +
+                          " observations, " + std::to_string(r.action_size) +
+                          " actions); the demonstrations are " + demos.task +
+                          " (" + std::to_string(demos.observation_size) + ", " +
+                          std::to_string(demos.action_size) + ")");
+  }
+  const int options = r.options();
+  std::vector<EpisodeScore> scores;
+  for (const DemoEpisode& e : demos.episodes) {
+    const int64_t length = e.length();
+    EpisodeScore score;
+    score.source = e.source;
+    score.length = e.length();
+    if (e.rewards.size() == length) score.true_return = e.total_reward();
+    const torch::Tensor raw =
+        torch::from_blob(const_cast<double*>(e.observations.data()),
+                         {length, demos.observation_size}, torch::kDouble)
+            .to(torch::kFloat);
+    const torch::Tensor executed = limits.clip(
+        torch::from_blob(const_cast<double*>(e.actions.data()),
+                         {length, demos.action_size}, torch::kDouble)
+            .to(torch::kFloat));
+    Segments one;
+    one.starts = {0};
+    one.lengths = {length};
+    torch::Tensor labels = torch::zeros({length}, torch::kLong);
+    if (options > 0 && !e.options.empty()) {
+      labels = torch::tensor(
+          std::vector<int64_t>(e.options.begin(), e.options.end()));
+      if (labels.min().item<int64_t>() < 0 ||
+          labels.max().item<int64_t>() >= options) {
+        throw std::invalid_argument("demonstration episode '" + e.source +
+                                    "' has option labels outside 0.." +
+                                    std::to_string(options - 1) +
+                                    ", the options the reward is defined over");
+      }
+      score.options_from_labels = true;
+    } else if (options > 0) {
+      if (labeller == nullptr) {
+        throw std::invalid_argument(
+            "demonstration episode '" + e.source +
+            "' has no option labels and no policy was given to decode them; "
+            "the reward is defined over " +
+            std::to_string(options) + " options");
+      }
+      labels =
+          viterbi_options(*labeller, labeller->normalize(raw), executed, one);
+    }
+    const torch::Tensor prev = previous_options(labels, one, options);
+    score.learned_return = reward.step_rewards(raw, prev, labels, executed)
+                               .to(torch::kDouble)
+                               .sum()
+                               .item<double>();
+    scores.push_back(score);
+  }
+  return scores;
+}
+
+double rank_correlation(const std::vector<double>& a,
+                        const std::vector<double>& b) {
+  const size_t n = std::min(a.size(), b.size());
+  if (n < 2) return NAN;
+  const auto ranks = [n](const std::vector<double>& v) {
+    std::vector<size_t> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(),
+              [&v](size_t i, size_t j) { return v[i] < v[j]; });
+    std::vector<double> rank(n);
+    for (size_t i = 0; i < n;) {
+      size_t j = i;
+      while (j + 1 < n && v[order[j + 1]] == v[order[i]]) ++j;
+      for (size_t k = i; k <= j; ++k) rank[order[k]] = (i + j) / 2.0;
+      i = j + 1;
+    }
+    return rank;
+  };
+  const std::vector<double> ra = ranks(a), rb = ranks(b);
+  const double mean = (n - 1) / 2.0;
+  double cov = 0, va = 0, vb = 0;
+  for (size_t i = 0; i < n; ++i) {
+    cov += (ra[i] - mean) * (rb[i] - mean);
+    va += (ra[i] - mean) * (ra[i] - mean);
+    vb += (rb[i] - mean) * (rb[i] - mean);
+  }
+  if (va == 0 || vb == 0) return NAN;
+  return cov / std::sqrt(va * vb);
+}
+
+torch::Tensor reward_of_f(RewardForm form, const torch::Tensor& f) {
+  switch (form) {
+    case RewardForm::kGail:
+      return -log_one_minus_d(f);  // -log(1 - D), D = sigmoid(f)
+    case RewardForm::kF:
+      break;
+  }
+  return f;
+}
+
+torch::Tensor with_absorbing(const torch::Tensor& rewards,
+                             const torch::Tensor& terminated, double gamma,
+                             const torch::Tensor& absorbing) {
+  return rewards +
+         terminated.to(torch::kFloat) * (gamma / (1 - gamma)) * absorbing;
+}
+
+}  // namespace hairl
