@@ -292,8 +292,21 @@ torch::Tensor AirlReward::reward_of(const torch::Tensor& logit) const {
   return torch::sigmoid(logit);
 }
 
+RewardForm AirlReward::exported_form() const {
+  switch (config_.airl_reward) {
+    case AirlRewardForm::kD:
+      return RewardForm::kSigmoid;
+    case AirlRewardForm::kSoftplus:
+      return RewardForm::kSoftplus;
+    case AirlRewardForm::kLogit:
+    case AirlRewardForm::kF:
+      break;
+  }
+  return RewardForm::kF;
+}
+
 torch::Tensor GailReward::reward_of(const torch::Tensor& logit) const {
-  return reward_of_f(RewardForm::kGail, logit);  // -log(1 - D)
+  return reward_of_f(RewardForm::kSoftplus, logit);  // -log(1 - D)
 }
 
 }  // namespace hairl

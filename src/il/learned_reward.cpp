@@ -9,6 +9,7 @@
 #include "hairl/rl/control_limits.h"
 #include "hairl/rl/rollout.h"
 #include "hairl/rl/segments.h"
+#include "hairl/sim/task.h"
 
 namespace hairl {
 
@@ -20,7 +21,7 @@ void LearnedReward::check_compatible(const std::string& name,
                                      int observation_size, int action_size,
                                      bool option_policy, int options) const {
   const RewardCheckpoint& r = checkpoint_;
-  if (r.task != task || r.observation_size != observation_size ||
+  if (!same_base_task(r.task, task) || r.observation_size != observation_size ||
       r.action_size != action_size) {
     throw CheckpointError("reward '" + name + "' is for " + r.task + " (" +
                           std::to_string(r.observation_size) +
@@ -73,7 +74,8 @@ std::vector<EpisodeScore> score_episodes(const LearnedReward& reward,
                                          const ControlLimits& limits,
                                          PolicyImpl* labeller) {
   const RewardCheckpoint& r = reward.checkpoint();
-  if (demos.task != r.task || demos.observation_size != r.observation_size ||
+  if (!same_base_task(demos.task, r.task) ||
+      demos.observation_size != r.observation_size ||
       demos.action_size != r.action_size) {
     throw CheckpointError("the reward is for " + r.task + " (" +
                           std::to_string(r.observation_size) +
@@ -166,7 +168,9 @@ double rank_correlation(const std::vector<double>& a,
 
 torch::Tensor reward_of_f(RewardForm form, const torch::Tensor& f) {
   switch (form) {
-    case RewardForm::kGail:
+    case RewardForm::kSigmoid:
+      return torch::sigmoid(f);
+    case RewardForm::kSoftplus:
       return -log_one_minus_d(f);  // -log(1 - D), D = sigmoid(f)
     case RewardForm::kF:
       break;

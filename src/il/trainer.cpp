@@ -116,11 +116,19 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
   s.build();
   const Collector& collector = *s.run->collector;
   if (s.algo.imitation == Imitation::kNone) {
+    // Not validate()'s: a config file may leave the reward to the command
+    // line (config/reward_ppo.yaml).
+    if (config.reward.empty()) {
+      throw std::invalid_argument(
+          "algo " + config.algo +
+          " trains on a learned reward: set reward (hairl_train --reward, "
+          "train.launch reward:=) to a run's reward.pt");
+    }
     s.set_given_reward(read_checkpoint_file(config.reward, "reward"),
                        config.reward);
   }
   if (!demos.episodes.empty() &&
-      (demos.task != config.task ||
+      (!same_base_task(demos.task, config.task) ||
        demos.observation_size != collector.observation_size() ||
        demos.action_size != collector.action_size())) {
     throw std::invalid_argument(

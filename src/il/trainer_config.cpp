@@ -92,9 +92,6 @@ void TrainerConfig::validate() const {
   require(a.imitation != Imitation::kBc || e_step == EStep::kViterbi,
           "e_step 'posterior' needs rollouts to train the posterior on; " +
               algo + " collects none: use e_step 'viterbi'");
-  require(a.imitation != Imitation::kNone || !reward.empty(),
-          "algo " + algo +
-              " trains on a learned reward: set reward to a run's reward.pt");
   require(a.imitation == Imitation::kNone || reward.empty(),
           "reward '" + reward + "' is for algo ppo or option_ppo; " + algo +
               " learns its own reward from demos: leave reward empty");

@@ -7,6 +7,7 @@
 #include "archive_values.h"
 #include "hairl/core/config.h"
 #include "hairl/core/text.h"
+#include "hairl/sim/task.h"
 
 namespace hairl {
 
@@ -93,7 +94,8 @@ void check_compatible(const PolicyCheckpoint& checkpoint,
                       const std::string& path, const std::string& task,
                       int observation_size, int action_size) {
   const PolicyImpl& p = *checkpoint.policy;
-  if (checkpoint.task != task || p.observation_size() != observation_size ||
+  if (!same_base_task(checkpoint.task, task) ||
+      p.observation_size() != observation_size ||
       p.action_size() != action_size) {
     throw CheckpointError(
         "checkpoint '" + path + "' is for " + checkpoint.task + " (" +

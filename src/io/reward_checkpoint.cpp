@@ -66,8 +66,10 @@ RewardCheckpoint read_reward(const std::string& data, const std::string& path) {
 }  // namespace
 
 const EnumNames<RewardForm>& enum_names(RewardForm) {
-  static const EnumNames<RewardForm> names = {{RewardForm::kF, "f"},
-                                              {RewardForm::kGail, "gail"}};
+  static const EnumNames<RewardForm> names = {
+      {RewardForm::kF, "f"},
+      {RewardForm::kSigmoid, "sigmoid_f"},
+      {RewardForm::kSoftplus, "softplus_f"}};
   return names;
 }
 

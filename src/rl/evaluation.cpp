@@ -164,20 +164,22 @@ CheckpointEvaluation evaluate_checkpoint(const std::string& path,
                                          const std::string& model_dir,
                                          int64_t episodes, uint64_t seed,
                                          ActMode mode, bool record,
-                                         const EpisodeObserver& observe) {
+                                         const EpisodeObserver& observe,
+                                         const std::string& task_name) {
   // A threaded forward pass of the batch of episodes changes the last bits
   // of actions (AntPush's expert, 100 episodes: 111.8 at one thread, 107.3
   // at two), so a seed would no longer fix the result: see nn/threads.h.
   set_compute_threads(1);
   const PolicyCheckpoint checkpoint = load_policy(path);
-  std::shared_ptr<const Task> task = make_task(checkpoint.task);
+  const std::string on = task_name.empty() ? checkpoint.task : task_name;
+  std::shared_ptr<const Task> task = make_task(on);
   ModelPtr model = load_model(model_dir + "/" + task->model_file());
-  check_compatible(checkpoint, path, checkpoint.task,
-                   task->observation_size(*model), model->nu);
+  check_compatible(checkpoint, path, on, task->observation_size(*model),
+                   model->nu);
   CheckpointEvaluation result;
   result.control_period = model->opt.timestep * task->frame_skip();
   result.has_goal = task->has_goal();
-  result.episodes.task = checkpoint.task;
+  result.episodes.task = on;
   result.episodes.observation_size = checkpoint.policy->observation_size();
   result.episodes.action_size = checkpoint.policy->action_size();
   result.stats =

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "bag_contents.h"
+#include "hairl/sim/task.h"
 
 namespace hairl {
 
@@ -122,7 +123,7 @@ Demonstrations load_demo_bags(const std::vector<std::string>& paths,
   for (const std::string& path : paths) {
     BagContents bag = read_bag(path);
     const DemoInfo& info = bag.infos.front();
-    if (!expected_task.empty() && info.task != expected_task) {
+    if (!expected_task.empty() && !same_base_task(info.task, expected_task)) {
       throw DemoBagError("bag '" + path + "' holds " + info.task +
                          " demonstrations; expected " + expected_task);
     }

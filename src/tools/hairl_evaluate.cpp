@@ -3,8 +3,10 @@
 //
 //   hairl_evaluate POLICY.pt [--episodes N] [--seed N]
 //                  [--sampled | --sampled-options] [--bag OUT.bag]
-//                  [--models DIR]
+//                  [--task T] [--models DIR]
 //
+// --task evaluates on a variant of the policy's task (changed dynamics:
+// hopper_heavy_torso for a hopper policy).
 // Deterministic (argmax option, mean action) unless --sampled (both levels
 // sampled) or --sampled-options (options sampled, mean actions). Prints each
 // episode's return and length, then mean +- std, min and max.
@@ -20,7 +22,7 @@ namespace {
 int usage() {
   std::fprintf(stderr,
                "usage: hairl_evaluate POLICY.pt [--episodes N] [--seed N] "
-               "[--sampled | --sampled-options] [--bag OUT.bag] "
+               "[--sampled | --sampled-options] [--bag OUT.bag] [--task T] "
                "[--models DIR]\n");
   return 2;
 }
@@ -32,7 +34,7 @@ int main(int argc, char** argv) {
   int64_t episodes = 20;
   uint64_t seed = 0;
   hairl::ActMode mode = hairl::ActMode::kDeterministic;
-  std::string bag, models = HAIRL_MODEL_DIR;
+  std::string bag, task, models = HAIRL_MODEL_DIR;
   try {
     for (int i = 2; i < argc; ++i) {
       const std::string flag = argv[i];
@@ -49,6 +51,8 @@ int main(int argc, char** argv) {
         seed = hairl::integer_argument(flag, value);
       } else if (flag == "--bag") {
         bag = value;
+      } else if (flag == "--task") {
+        task = value;
       } else if (flag == "--models") {
         models = value;
       } else {
@@ -57,17 +61,17 @@ int main(int argc, char** argv) {
       }
     }
     const hairl::CheckpointEvaluation evaluation = hairl::evaluate_checkpoint(
-        path, models, episodes, seed, mode, !bag.empty());
+        path, models, episodes, seed, mode, !bag.empty(), {}, task);
     const hairl::EpisodeStats& stats = evaluation.stats;
     for (size_t i = 0; i < stats.returns.size(); ++i) {
       std::printf("episode %3zu  return %8.1f  length %4d%s\n", i,
                   stats.returns[i], stats.lengths[i],
                   stats.successes[i] ? "  success" : "");
     }
-    std::printf("%lld %s episodes of %s: %.1f +- %.1f (min %.1f, max %.1f)",
+    std::printf("%lld %s episodes of %s%s: %.1f +- %.1f (min %.1f, max %.1f)",
                 static_cast<long long>(episodes), hairl::act_mode_name(mode),
-                path.c_str(), stats.mean(), stats.std(), stats.min(),
-                stats.max());
+                path.c_str(), task.empty() ? "" : (" on " + task).c_str(),
+                stats.mean(), stats.std(), stats.min(), stats.max());
     if (evaluation.has_goal) {
       std::printf("; success rate %.1f %%", 100.0 * stats.success_rate());
     }

@@ -32,6 +32,7 @@ int usage() {
 std::string guess_task(int64_t obs, int64_t act, const std::string& models) {
   for (const auto& name : hairl::task_names()) {
     auto task = hairl::make_task(name);
+    if (task->base_task() != name) continue;  // a variant's dynamics
     auto model = hairl::load_model(models + "/" + task->model_file());
     if (task->observation_size(*model) == obs && model->nu == act) return name;
   }

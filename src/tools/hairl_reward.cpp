@@ -46,10 +46,13 @@ void info(const std::string& path) {
   } else {
     std::printf("  f(%s), flat\n", inputs.c_str());
   }
-  std::printf("  a step's reward: %s\n",
-              r.form == hairl::RewardForm::kF
-                  ? "f (AIRL's disentangled reward)"
-                  : "-log(1 - D) = softplus(f) (GAIL's)");
+  const char* form = "f (AIRL's disentangled reward)";
+  if (r.form == hairl::RewardForm::kSigmoid) {
+    form = "sigmoid(f), D without the policy's term (airl_reward d)";
+  } else if (r.form == hairl::RewardForm::kSoftplus) {
+    form = "softplus(f) = -log(1 - D) without the policy's term";
+  }
+  std::printf("  a step's reward: %s\n", form);
   std::string hidden;
   for (int h : config.hidden) {
     hidden += (hidden.empty() ? "" : ", ") + std::to_string(h);

@@ -88,7 +88,7 @@ class AdversarialReward {
 
 // AIRL's: the logit f - (tau_H log pi_H + tau log pi_L), its reward the
 // logit, sigmoid(logit), softplus(logit) or f alone (airl_reward); its
-// exported reward is f.
+// exported reward is the same of f alone.
 class AirlReward : public AdversarialReward {
  public:
   AirlReward(const TrainerConfig& config, Policy policy,
@@ -103,7 +103,7 @@ class AirlReward : public AdversarialReward {
   torch::Tensor rollout_policy_term(
       const Rollout& rollout, const torch::Tensor& executed) const override;
   torch::Tensor reward_of(const torch::Tensor& logit) const override;
-  RewardForm exported_form() const override { return RewardForm::kF; }
+  RewardForm exported_form() const override;
   bool rewards_logit() const override {
     return config_.airl_reward != AirlRewardForm::kF;
   }
@@ -135,7 +135,7 @@ class GailReward : public AdversarialReward {
     return {};
   }
   torch::Tensor reward_of(const torch::Tensor& logit) const override;
-  RewardForm exported_form() const override { return RewardForm::kGail; }
+  RewardForm exported_form() const override { return RewardForm::kSoftplus; }
 };
 
 }  // namespace hairl

@@ -25,7 +25,8 @@ class LearnedReward {
 
   const RewardCheckpoint& checkpoint() const { return checkpoint_; }
   // Throws CheckpointError naming the reward (`name`) unless it is for
-  // `task` with these sizes and fits the policy: a reward over N options
+  // `task` (or a task of the same base: sim/task.h) with these sizes and
+  // fits the policy: a reward over N options
   // needs an option policy of N options; a flat one fits any policy.
   void check_compatible(const std::string& name, const std::string& task,
                         int observation_size, int action_size,

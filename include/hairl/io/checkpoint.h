@@ -41,7 +41,8 @@ std::string policy_checkpoint_bytes(const std::string& task, PolicyImpl& policy,
 PolicyCheckpoint policy_from_checkpoint_bytes(const std::string& bytes,
                                               const std::string& name);
 
-// Throws CheckpointError unless the checkpoint is for `task` with these
+// Throws CheckpointError unless the checkpoint is for `task` (or a task of
+// the same base: a hopper policy runs in hopper_heavy_torso) with these
 // sizes.
 void check_compatible(const PolicyCheckpoint& checkpoint,
                       const std::string& path, const std::string& task,

@@ -22,10 +22,13 @@ namespace hairl {
 
 constexpr uint32_t kRewardCheckpointVersion = 1;
 
-// A step's reward from the discriminator's f: AIRL's f itself (its
-// disentangled reward, without the policy's log pi), or GAIL's
-// -log(1 - D) = softplus(f).
-enum class RewardForm { kF, kGail };
+// A step's reward from the discriminator's f: the reward the run's policy
+// was paid with the policy's own term (AIRL's -tau log pi) left out, since
+// another policy's is another. f itself (AIRL's disentangled reward, from
+// airl_reward logit or f), sigmoid(f) (D's, from airl_reward d: positive,
+// so that staying alive pays), or softplus(f) = -log(1 - D) (GAIL's, and
+// AIRL's airl_reward softplus).
+enum class RewardForm { kF, kSigmoid, kSoftplus };
 const EnumNames<RewardForm>& enum_names(RewardForm);
 
 struct RewardCheckpoint {

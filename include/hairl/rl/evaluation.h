@@ -51,7 +51,8 @@ EpisodeStats evaluate_policy(PolicyImpl& policy, ModelPtr model,
                              std::vector<DemoEpisode>* record = nullptr,
                              const EpisodeObserver& observe = {});
 
-// A policy file evaluated on the task it was trained for.
+// A policy file evaluated on the task it was trained for, or on another of
+// the same base task (its variants' changed dynamics).
 struct CheckpointEvaluation {
   EpisodeStats stats;
   Demonstrations episodes;    // filled when asked to record
@@ -60,12 +61,14 @@ struct CheckpointEvaluation {
 };
 // Loads the policy at `path` and its task's model from `model_dir`, then
 // runs evaluate_policy on one compute thread (set_compute_threads(1): the
-// same result whatever the machine's cores). Throws CheckpointError for a
-// bad file or one that does not fit its task.
+// same result whatever the machine's cores), on `task_name` (empty: the
+// checkpoint's task). Throws CheckpointError for a bad file or one that
+// does not fit the task.
 CheckpointEvaluation evaluate_checkpoint(const std::string& path,
                                          const std::string& model_dir,
                                          int64_t episodes, uint64_t seed,
                                          ActMode mode, bool record,
-                                         const EpisodeObserver& observe = {});
+                                         const EpisodeObserver& observe = {},
+                                         const std::string& task_name = "");
 
 }  // namespace hairl

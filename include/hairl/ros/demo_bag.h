@@ -87,7 +87,8 @@ struct DemoLoadReport {
 // last action recorded before the next observation. Throws DemoBagError
 // naming the file and the problem for an unreadable, unindexed or truncated
 // bag, missing topics, dimensions that differ from demo_info (or from
-// `expected_task` when given), or non-finite values.
+// `expected_task` when given, or its base task's: sim/task.h), or
+// non-finite values.
 Demonstrations load_demo_bags(const std::vector<std::string>& paths,
                               const std::string& expected_task = "",
                               DemoLoadReport* report = nullptr);

@@ -26,6 +26,12 @@ class Task {
   virtual ~Task() = default;
 
   virtual std::string name() const = 0;
+  // The task whose observations, actions and reward this one shares under
+  // other dynamics: a variant's model differs from its base task's in a
+  // few parameters (hopper_heavy_torso: "hopper"); the task's own name for
+  // the others. Policies, learned rewards and demos move between a task and
+  // its variants.
+  virtual std::string base_task() const { return name(); }
   // File name of the task's model in the package's models/ folder.
   virtual std::string model_file() const = 0;
   // Physics steps per environment step.
@@ -100,5 +106,9 @@ void antpush_waypoint(int stage, const double* observation, double* waypoint);
 std::unique_ptr<Task> make_task(const std::string& name,
                                 const TaskOptions& options = {});
 std::vector<std::string> task_names();
+// Whether tasks `a` and `b` share their observations, actions and reward:
+// one is the other, or both are variants of one base task. Throws
+// std::invalid_argument for an unknown name.
+bool same_base_task(const std::string& a, const std::string& b);
 
 }  // namespace hairl

@@ -9,7 +9,10 @@ namespace hairl {
 namespace {
 class Hopper : public PlanarWalker {
  public:
-  Hopper() : PlanarWalker("hopper", 6, 3) {}
+  // A variant named `name` runs models/NAME.xml.
+  explicit Hopper(const std::string& name = "hopper")
+      : PlanarWalker(name, 6, 3) {}
+  std::string base_task() const override { return "hopper"; }
 
  protected:
   bool healthy(const mjModel& model, const mjData& data) const override {
@@ -29,6 +32,10 @@ class Hopper : public PlanarWalker {
 
 std::unique_ptr<Task> make_hopper(const TaskOptions&) {
   return std::make_unique<Hopper>();
+}
+
+std::unique_ptr<Task> make_hopper_heavy_torso(const TaskOptions&) {
+  return std::make_unique<Hopper>("hopper_heavy_torso");
 }
 
 }  // namespace hairl

@@ -12,9 +12,13 @@ using Factory = std::function<std::unique_ptr<Task>(const TaskOptions&)>;
 // One line per task.
 const std::map<std::string, Factory>& registry() {
   static const std::map<std::string, Factory> factories = {
-      {"ant", make_ant},         {"antgoal", make_antgoal},
-      {"antpush", make_antpush}, {"hopper", make_hopper},
-      {"patrol", make_patrol},   {"walker2d", make_walker2d},
+      {"ant", make_ant},
+      {"antgoal", make_antgoal},
+      {"antpush", make_antpush},
+      {"hopper", make_hopper},
+      {"hopper_heavy_torso", make_hopper_heavy_torso},
+      {"patrol", make_patrol},
+      {"walker2d", make_walker2d},
   };
   return factories;
 }
@@ -36,6 +40,10 @@ std::unique_ptr<Task> make_task(const std::string& name,
                                 "'; expected one of: " + known);
   }
   return found->second(options);
+}
+
+bool same_base_task(const std::string& a, const std::string& b) {
+  return a == b || make_task(a)->base_task() == make_task(b)->base_task();
 }
 
 }  // namespace hairl

@@ -8,6 +8,9 @@
 namespace hairl {
 
 std::unique_ptr<Task> make_hopper(const TaskOptions& options);
+// Hopper with a torso twice as heavy (models/hopper_heavy_torso.xml), for
+// rewards and policies moved to changed dynamics.
+std::unique_ptr<Task> make_hopper_heavy_torso(const TaskOptions& options);
 std::unique_ptr<Task> make_walker2d(const TaskOptions& options);
 std::unique_ptr<Task> make_ant(const TaskOptions& options);
 std::unique_ptr<Task> make_antgoal(const TaskOptions& options);

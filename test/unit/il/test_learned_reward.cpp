@@ -49,22 +49,26 @@ TEST(LearnedReward, AirlsRewardFormsAndItsExportedF) {
   config.airl_option_temperature = 0.7;
   const Policy policy = make_policy(11, 3, config.policy);
   const Rollout rollout = random_rollout(12, 11, 3, 4);
-  for (AirlRewardForm form : {AirlRewardForm::kLogit, AirlRewardForm::kF}) {
+  for (AirlRewardForm form :
+       {AirlRewardForm::kLogit, AirlRewardForm::kF, AirlRewardForm::kD}) {
     SCOPED_TRACE(enum_name(form));
     config.airl_reward = form;
     const auto reward =
         AdversarialReward::make(Imitation::kAirl, config, policy, limits);
     RewardCheckpoint exported = reward->exported("hopper", "hairl", 7);
-    EXPECT_EQ(exported.form, RewardForm::kF);
+    EXPECT_EQ(exported.form, form == AirlRewardForm::kD ? RewardForm::kSigmoid
+                                                        : RewardForm::kF);
     EXPECT_EQ(exported.options(), 4);
     EXPECT_EQ(exported.training_steps, 7u);
     const torch::Tensor f = exported.discriminator->forward(
         rollout.observations, rollout.prev_options, rollout.options,
         limits.clip(rollout.actions));
-    const torch::Tensor expected =
-        form == AirlRewardForm::kF
-            ? f
-            : f - (0.7 * rollout.log_prob_high + 0.3 * rollout.log_prob_low);
+    const torch::Tensor logit =
+        f - (0.7 * rollout.log_prob_high + 0.3 * rollout.log_prob_low);
+    const torch::Tensor expected = form == AirlRewardForm::kF ? f
+                                   : form == AirlRewardForm::kD
+                                       ? logit.sigmoid()
+                                       : logit;
     EXPECT_TRUE(
         torch::allclose(reward->rewards(rollout), expected, 1e-6, 1e-6));
   }
@@ -99,20 +103,26 @@ TEST(LearnedReward, RewardsRawObservationsThroughItsOwnNormaliser) {
   const ControlLimits limits(*fixture.model);
   const Rollout rollout = random_rollout(10, 11, 3, 4);
   const torch::Tensor executed = limits.clip(rollout.actions);
-  for (RewardForm form : {RewardForm::kF, RewardForm::kGail}) {
+  for (RewardForm form :
+       {RewardForm::kF, RewardForm::kSigmoid, RewardForm::kSoftplus}) {
     SCOPED_TRACE(enum_name(form));
     RewardCheckpoint checkpoint = random_reward(4, form, true);
     const LearnedReward reward(checkpoint);
     const torch::Tensor f = checkpoint.discriminator->forward(
         checkpoint.normalizer.normalize(rollout.raw_observations),
         rollout.prev_options, rollout.options, executed);
-    const torch::Tensor step = form == RewardForm::kF ? f : torch::softplus(f);
+    const torch::Tensor step = form == RewardForm::kF ? f
+                               : form == RewardForm::kSigmoid
+                                   ? f.sigmoid()
+                                   : torch::softplus(f);
     const torch::Tensor got = reward.rewards(rollout, executed, 0.99);
     EXPECT_TRUE(
         torch::allclose(got.narrow(0, 0, 9), step.narrow(0, 0, 9), 1e-5, 1e-5));
     // The terminal step also gets the absorbing state's reward forever.
-    const double absorbing =
-        form == RewardForm::kF ? -0.25 : std::log1p(std::exp(-0.25));
+    const double absorbing = form == RewardForm::kF ? -0.25
+                             : form == RewardForm::kSigmoid
+                                 ? 1 / (1 + std::exp(0.25))
+                                 : std::log1p(std::exp(-0.25));
     EXPECT_NEAR(reward.absorbing_reward().item<double>(), absorbing, 1e-6);
     EXPECT_NEAR(got[9].item<double>(), step[9].item<double>() + 99 * absorbing,
                 1e-3);
@@ -276,6 +286,16 @@ TEST(LearnedReward, APpoRunTrainsOnAnotherRunsReward) {
     FAIL();
   } catch (const CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("is for hopper"), std::string::npos)
+        << e.what();
+  }
+  TrainerConfig none = config;
+  none.reward.clear();
+  try {
+    Trainer(none, Demonstrations(), HAIRL_MODEL_DIR, refused);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("trains on a learned reward"),
+              std::string::npos)
         << e.what();
   }
   TrainerConfig policy_file = config;

@@ -82,11 +82,11 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   c.algo = "hbc";  // BC has no rollouts to train the posterior on
   c.e_step = EStep::kPosterior;
   EXPECT_NE(refusal(c).find("use e_step 'viterbi'"), std::string::npos);
-  // A learned reward is for ppo and option_ppo, and they need one.
+  // A learned reward is for ppo and option_ppo (which the trainer refuses
+  // without one: a config file may leave it to the command line).
   c = TrainerConfig();
   c.algo = "option_ppo";
-  EXPECT_NE(refusal(c).find("set reward to a run's reward.pt"),
-            std::string::npos);
+  EXPECT_EQ(refusal(c), "");
   c.reward = "run/reward.pt";
   EXPECT_EQ(refusal(c), "");
   c.algo = "hairl";

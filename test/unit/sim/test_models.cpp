@@ -9,6 +9,7 @@
 #include "../test_helpers.h"
 #include "hairl/core/random.h"
 #include "hairl/sim/model.h"
+#include "hairl/sim/task.h"
 
 namespace hairl {
 namespace {
@@ -54,9 +55,9 @@ void expect_quaternions_near(const char* what, const mjtNum* ours,
   }
 }
 
-TEST_P(ModelParity, CompiledModelsAreEqual) {
-  const mjModel& a = *ours_;
-  const mjModel& b = *gym_;
+// Every compiled quantity of `a` against `b`'s, but the mass and inertia
+// of body `mass_body` (-1: none skipped).
+void expect_same_model(const mjModel& a, const mjModel& b, int mass_body = -1) {
   ASSERT_EQ(a.nq, b.nq);
   ASSERT_EQ(a.nv, b.nv);
   ASSERT_EQ(a.nu, b.nu);
@@ -71,9 +72,12 @@ TEST_P(ModelParity, CompiledModelsAreEqual) {
   expect_quaternions_near("body_quat", a.body_quat, b.body_quat, a.nbody);
   expect_array_near("body_ipos", a.body_ipos, b.body_ipos, 3 * a.nbody);
   expect_quaternions_near("body_iquat", a.body_iquat, b.body_iquat, a.nbody);
-  expect_array_near("body_mass", a.body_mass, b.body_mass, a.nbody);
-  expect_array_near("body_inertia", a.body_inertia, b.body_inertia,
-                    3 * a.nbody);
+  for (int i = 0; i < a.nbody; ++i) {
+    if (i == mass_body) continue;
+    expect_array_near("body_mass", a.body_mass + i, b.body_mass + i, 1);
+    expect_array_near("body_inertia", a.body_inertia + 3 * i,
+                      b.body_inertia + 3 * i, 3);
+  }
   for (int i = 0; i < a.ngeom; ++i) {
     EXPECT_EQ(a.geom_type[i], b.geom_type[i]) << "geom " << i;
     EXPECT_EQ(a.geom_bodyid[i], b.geom_bodyid[i]) << "geom " << i;
@@ -113,6 +117,10 @@ TEST_P(ModelParity, CompiledModelsAreEqual) {
                     6 * a.nu);
   expect_array_near("actuator_ctrlrange", a.actuator_ctrlrange,
                     b.actuator_ctrlrange, 2 * a.nu);
+}
+
+TEST_P(ModelParity, CompiledModelsAreEqual) {
+  expect_same_model(*ours_, *gym_);
 }
 
 TEST_P(ModelParity, SameTrajectoriesUnderTheSameControls) {
@@ -167,6 +175,30 @@ TEST(Models, InitialHeightsAreTheGymOnes) {
     EXPECT_NEAR(data->xpos[3 * 1 + 2], height, 1e-12) << file;
     mj_deleteData(data);
   }
+}
+
+// The changed-dynamics variant: hopper.xml with the torso twice as heavy,
+// nothing else changed; a task of the same base (observations, actions,
+// reward) as hopper's.
+TEST(Models, TheHeavyTorsoHopperDiffersOnlyInItsTorsosMass) {
+  const ModelPtr hopper = load_model(test::model_path("hopper.xml"));
+  const ModelPtr heavy = load_model(test::model_path("hopper_heavy_torso.xml"));
+  const int torso = mj_name2id(hopper.get(), mjOBJ_BODY, "torso");
+  ASSERT_GE(torso, 0);
+  expect_same_model(*heavy, *hopper, torso);
+  EXPECT_NEAR(heavy->body_mass[torso], 2 * hopper->body_mass[torso], 1e-9);
+  EXPECT_NEAR(hopper->body_mass[torso], 3.6652, 1e-4);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(heavy->body_inertia[3 * torso + k],
+                2 * hopper->body_inertia[3 * torso + k], 1e-12);
+  }
+  const std::unique_ptr<Task> task = make_task("hopper_heavy_torso");
+  EXPECT_EQ(task->model_file(), "hopper_heavy_torso.xml");
+  EXPECT_EQ(task->base_task(), "hopper");
+  EXPECT_TRUE(same_base_task("hopper", "hopper_heavy_torso"));
+  EXPECT_TRUE(same_base_task("walker2d", "walker2d"));
+  EXPECT_FALSE(same_base_task("hopper", "walker2d"));
+  EXPECT_THROW(same_base_task("hopper", "hoper"), std::invalid_argument);
 }
 
 TEST(Models, JointVariablesCarryTheWholeQpos) {
