@@ -23,6 +23,7 @@
 #     workspace's devel/lib, which sourcing it puts first)
 set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
+source "$(dirname "$0")/resumable_run.sh"
 [ -z "${HAIRL_LIBS:-}" ] || export LD_LIBRARY_PATH="$HAIRL_LIBS:$LD_LIBRARY_PATH"
 table=${TABLE:-table1}  # another name keeps another budget's runs apart
 out="$repo/bench/results/$table"
@@ -35,25 +36,16 @@ declare -A demo_steps=([hopper]=1000 [walker2d]=5000 [antpush]=10000)
 # One run: NAME TASK ALGO SEED DEMO_BAG.
 run() {
   local name=$1 task=$2 algo=$3 seed=$4 bag=$5 dir="$out/$1"
-  if [ -f "$dir/result.yaml" ]; then echo "skip $name (done)"; return; fi
-  if [ -f "$dir/state.pt" ]; then
-    echo "resume $name"
-    "$tool" --resume "$dir" >> "$dir.log" 2>&1 || { echo "$name failed: $dir.log"; return; }
-  else
-    echo "start $name"
-    rm -rf "$dir"
-    "$tool" "$repo/config/hairl.yaml" "$dir" --demos "$bag" --task "$task" \
-      --algo "$algo" --seed "$seed" --demo-steps "${demo_steps[$task]}" \
-      --threads "$threads" \
-      ${ITERATIONS:+--iterations $ITERATIONS} > "$dir.log" 2>&1 || { echo "$name failed: $dir.log"; return; }
-  fi
-  [ -f "$dir/result.yaml" ] || return 0  # stopped: resumes next time
+  [ -f "$dir/result.yaml" ] && { echo "skip $name (done)"; return; }
+  resumable_run "$dir" "$repo/config/hairl.yaml" --demos "$bag" --task "$task" \
+    --algo "$algo" --seed "$seed" --demo-steps "${demo_steps[$task]}" \
+    --threads "$threads" ${ITERATIONS:+--iterations $ITERATIONS} || return 0
   local -A r
   while IFS=': ' read -r key value; do r[$key]=$value; done < "$dir/result.yaml"
   echo "$task,$(basename "$bag" .bag),$algo,$seed,${r[iterations]},${r[env_steps]},${r[seconds]},${r[demo_return]},${r[final_mean]},${r[final_std]},${r[final_min]},${r[final_max]},${r[best_eval_return]},${r[final_success_rate]:-},${r[final_option_agreement]:-}" >> "$csv"
   echo "done $name: ${r[final_mean]} +- ${r[final_std]} (demos ${r[demo_return]})"
 }
-export -f run
+export -f run resumable_run
 # The runs side by side share the cores.
 threads=$(( $(nproc) / ${PARALLEL:-2} ))
 [ "$threads" -ge 1 ] || threads=1
