@@ -79,9 +79,9 @@ const ReadmeCommand kReadmeCommands[] = {
      "hairl_train test/data/train_tiny.yaml {tmp}/ppo --algo option_ppo "
      "--reward {tmp}/run/reward.pt --task hopper --seed 1 --iterations 2"},
     {"hairl_evaluate POLICY.pt [--episodes N] [--seed N] [--sampled | "
-     "--sampled-options] [--bag OUT]",
+     "--sampled-options] [--bag OUT] [--task T]",
      "hairl_evaluate {tmp}/run/policy.pt --episodes 2 --seed 1 --sampled "
-     "--bag {tmp}/episodes.bag"},
+     "--bag {tmp}/episodes.bag --task hopper_heavy_torso"},
     {"hairl_render POLICY.pt OUT.mp4 [--episodes N] [--seed N] [--sampled | "
      "--sampled-options] [--size WxH] [--camera track|top|NAME] [--frames "
      "DIR]",
