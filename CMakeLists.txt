@@ -82,6 +82,7 @@ add_library(hairl_learning
   src/il/run_summary.cpp
   src/il/trainer.cpp
   src/il/trainer_config.cpp
+  src/il/trainer_report.cpp
   src/il/trainer_state.cpp
   src/nn/antpush_expert.cpp
   src/nn/discriminator.cpp
