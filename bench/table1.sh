@@ -17,6 +17,9 @@
 #   ITERATIONS=50 bash bench/table1.sh            # a quick look
 #   TABLE=table1_i2000 ITERATIONS=2000 TASKS=antpush ALGOS=hairl \
 #     bash bench/table1.sh    # another budget: its own folder and CSV
+#   TABLE=table1_other_expert DEMOS_DIR=DIR bash bench/table1.sh
+#     (demos DIR/TASK.bag instead of data/demos/TASK.bag: bench/other_expert.sh;
+#     REFERENCE=0 leaves out the runs on the authors' Hopper demos)
 #   HAIRL_TRAIN=/copy/hairl_train HAIRL_LIBS=/copy/lib bash bench/table1.sh
 #     (another build: a copy of hairl_train and its libhairl_*.so keeps long
 #     runs going while the workspace is rebuilt; HAIRL_LIBS goes before the
@@ -59,10 +62,10 @@ jobs=()
 for algo in ${ALGOS:-hairl option_airl hgail option_gail gail bc}; do
   for task in ${TASKS:-hopper walker2d}; do
     for seed in ${SEEDS:-0 1 2}; do
-      jobs+=("${task}_${algo}_s$seed $task $algo $seed $repo/data/demos/$task.bag")
+      jobs+=("${task}_${algo}_s$seed $task $algo $seed ${DEMOS_DIR:-$repo/data/demos}/$task.bag")
     done
   done
-  if [ "$algo" = hairl ] && [ -f "$reference" ] && [[ " ${TASKS:-hopper} " == *" hopper "* ]]; then
+  if [ "$algo" = hairl ] && [ "${REFERENCE:-1}" = 1 ] && [ -f "$reference" ] && [[ " ${TASKS:-hopper} " == *" hopper "* ]]; then
     bag="$out/reference_hopper.bag"
     [ -f "$bag" ] || hairl_import "$reference" "$bag" --task hopper > /dev/null
     for seed in ${SEEDS:-0 1 2}; do

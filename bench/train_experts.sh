@@ -8,8 +8,12 @@
 #
 #   bash bench/train_experts.sh            # seeds 0
 #   SEEDS="0 1 2" SHIP=1 bash bench/train_experts.sh
+#   HAIRL_TRAIN_EXPERT=/copy/train_expert HAIRL_LIBS=/copy/lib bash bench/train_experts.sh
+#     (another build, as for bench/table1.sh)
 set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
+[ -z "${HAIRL_LIBS:-}" ] || export LD_LIBRARY_PATH="$HAIRL_LIBS:$LD_LIBRARY_PATH"
+tool="${HAIRL_TRAIN_EXPERT:-$ws/devel/lib/hairl/train_expert}"
 out="$repo/bench/results"
 mkdir -p "$out/experts"
 csv="$out/experts.csv"
@@ -20,7 +24,7 @@ run() {
   local task=$1 seed=$2 dir="$out/experts/${1}_s$2"
   if [ -f "$dir/result.yaml" ]; then echo "skip $task seed $seed (done)"; return; fi
   # No rm: a stopped run goes on from its state.pt.
-  "$ws/devel/lib/hairl/train_expert" "$repo/config/expert_$task.yaml" "$dir" \
+  "$tool" "$repo/config/expert_$task.yaml" "$dir" \
     --seed "$seed" --threads 1 >> "$dir.log" 2>&1
   local -A r
   while IFS=': ' read -r key value; do r[$key]=$value; done < "$dir/result.yaml"

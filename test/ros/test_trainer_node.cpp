@@ -1,7 +1,8 @@
 // rostest probe of trainer_node: a tiny train.launch run publishes its
 // progress and leaves its files; ~evaluate answers on the result; a second
 // ~train is refused while one runs; ~stop saves; a run whose process was
-// killed resumes from its saved iteration.
+// killed resumes from its saved iteration; a run trains on another's
+// learned reward.
 #include <gtest/gtest.h>
 #include <hairl/Evaluate.h>
 #include <hairl/Train.h>
@@ -250,6 +251,40 @@ TEST(TrainerNode, ResumesARunWhoseProcessWasKilled) {
   std_srvs::Trigger stop;
   ros::service::call("/trainer_node/stop", stop);
   ASSERT_TRUE(wait_for([&] { return progress->done(run); }, 60.0));
+}
+
+// ~train's reward: a fresh option policy trained by PPO on the first run's
+// learned reward, without demos (the node's ~demos do not apply); a file
+// that is not a reward is refused by name and the node goes on.
+TEST(TrainerNode, TrainsAFreshPolicyOnALearnedReward) {
+  ASSERT_TRUE(
+      wait_for([&] { return progress->done(root + "/killed"); }, 200.0));
+  const std::string first = root + "/first";
+  ASSERT_TRUE(exists(first + "/reward.pt"));
+  hairl::Train srv;
+  srv.request.algo = "option_ppo";
+  srv.request.reward = first + "/policy.pt";
+  srv.request.output = root + "/refused";
+  srv.request.seed = -1;
+  srv.request.iterations = 2;
+  ASSERT_TRUE(ros::service::call("/trainer_node/train", srv));
+  EXPECT_FALSE(srv.response.success);
+  EXPECT_NE(srv.response.message.find("not a hairl reward"), std::string::npos)
+      << srv.response.message;
+  const std::string run = root + "/on_reward";
+  srv.request.reward = first + "/reward.pt";
+  srv.request.output = run;
+  ASSERT_TRUE(ros::service::call("/trainer_node/train", srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  EXPECT_NE(srv.response.message.find("on the learned reward"),
+            std::string::npos)
+      << srv.response.message;
+  ASSERT_TRUE(wait_for([&] { return progress->done(run); }, 120.0));
+  const hairl::TrainProgress last = progress->of(run).back();
+  EXPECT_TRUE(last.success) << last.message;
+  EXPECT_EQ(last.iteration, 2);
+  EXPECT_TRUE(exists(run + "/policy.pt"));
+  EXPECT_FALSE(exists(run + "/reward.pt"));  // PPO learns no reward
 }
 
 }  // namespace
