@@ -11,6 +11,7 @@ torso's mean height and angle, each leg joint's mean angle and range, and
 the mean |action|.
 """
 import csv
+import os
 import statistics
 import sys
 
@@ -50,7 +51,8 @@ def main():
         sys.exit(__doc__)
     summaries = [(p, summarise(p)) for p in sys.argv[1:]]
     keys = list(summaries[0][1].keys())
-    print("| quantity | " + " | ".join(p for p, _ in summaries) + " |")
+    names = [os.path.splitext(os.path.basename(p))[0] for p, _ in summaries]
+    print("| quantity | " + " | ".join(names) + " |")
     print("| --- |" + " --- |" * len(summaries))
     for k in keys:
         cells = []

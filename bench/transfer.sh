@@ -3,9 +3,10 @@
 # AIRL's claim, tested on Hopper and its variant hopper_heavy_torso (the
 # torso twice as heavy; the shipped expert falls there: 442 against 3,590):
 #
-# 1. rewards: H-AIRL, AIRL (flat) and GAIL learn from the shipped Hopper
-#    demos in hopper (config/hairl.yaml, Table I's settings), writing
-#    reward.pt;
+# 1. rewards: H-AIRL, H-AIRL with a state-only f(S, Z, Z')
+#    (config/hairl_state_only.yaml), AIRL (flat) and GAIL learn from the
+#    shipped Hopper demos in hopper (config/hairl.yaml, Table I's settings),
+#    writing reward.pt;
 # 2. PPO from scratch on each learned reward (config/reward_ppo.yaml:
 #    option_ppo on H-AIRL's, ppo on AIRL's and GAIL's), in the changed task
 #    and, as a control of the reward itself, in hopper;
@@ -33,10 +34,10 @@ mkdir -p "$out"
 tool="${HAIRL_TRAIN:-$ws/devel/bin/hairl_train}"
 export out csv tool repo
 
-# A learned reward's run: NAME ALGO SEED.
+# A learned reward's run: NAME CONFIG ALGO SEED.
 reward_run() {
-  resumable_run "$out/$1" "$repo/config/hairl.yaml" --demos \
-    "$repo/data/demos/hopper.bag" --task hopper --algo "$2" --seed "$3" \
+  resumable_run "$out/$1" "$repo/config/$2.yaml" --demos \
+    "$repo/data/demos/hopper.bag" --task hopper --algo "$3" --seed "$4" \
     --threads 1 ${ITERATIONS:+--iterations $ITERATIONS} > /dev/null || true
   echo "reward $1: $(result_value "$out/$1" final_mean 2>/dev/null || echo unfinished)"
 }
@@ -55,17 +56,18 @@ export -f resumable_run result_value reward_run use_run
 seeds=${SEEDS:-0 1 2}
 jobs=()
 for seed in $seeds; do
-  for algo in hairl airl gail; do jobs+=("reward_run hopper_${algo}_s$seed $algo $seed"); done
+  for algo in hairl airl gail; do jobs+=("reward_run hopper_${algo}_s$seed hairl $algo $seed"); done
+  jobs+=("reward_run hopper_hairl_state_only_s$seed hairl_state_only hairl $seed")
 done
 printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c '"$@"' _
 
 jobs=()
 for seed in $seeds; do
-  for from in hairl airl gail; do
+  for from in hairl hairl_state_only airl gail; do
     reward="$out/hopper_${from}_s$seed/reward.pt"
     [ -f "$out/hopper_${from}_s$seed/result.yaml" ] || continue  # not learned yet
     algo=ppo
-    [ "$from" = hairl ] && algo=option_ppo
+    [[ "$from" == hairl* ]] && algo=option_ppo
     for task in $changed hopper; do
       jobs+=("use_run ${task}_${algo}_from_${from}_s$seed $task $algo $from $seed $repo/config/reward_ppo.yaml --algo $algo --reward $reward ${PPO_ITERATIONS:+--iterations $PPO_ITERATIONS}")
     done

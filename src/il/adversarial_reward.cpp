@@ -140,9 +140,11 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
       torch::Tensor expert_obs = demo_normalized.index_select(0, ei);
       torch::Tensor expert_act = demo_actions.index_select(0, ei);
       const bool penalise = config_.gradient_penalty > 0;
+      // A state-only f has no gradient in the actions.
+      const bool penalise_actions = !config_.discriminator.state_only;
       if (penalise) {
         expert_obs.requires_grad_(true);
-        expert_act.requires_grad_(true);
+        if (penalise_actions) expert_act.requires_grad_(true);
       }
       const torch::Tensor expert_f =
           discriminator_->forward(expert_obs, demo_prev.index_select(0, ei),
@@ -165,11 +167,13 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
       }
       if (penalise) {
         // Zero-centred penalty on the expert samples' input gradient.
-        const auto grads = torch::autograd::grad(
-            {expert_f.sum()}, {expert_obs, expert_act}, {}, true, true);
-        loss = loss +
-               config_.gradient_penalty *
-                   (grads[0].pow(2).sum(-1) + grads[1].pow(2).sum(-1)).mean();
+        std::vector<torch::Tensor> inputs = {expert_obs};
+        if (penalise_actions) inputs.push_back(expert_act);
+        const auto grads =
+            torch::autograd::grad({expert_f.sum()}, inputs, {}, true, true);
+        torch::Tensor squared = grads[0].pow(2).sum(-1);
+        if (penalise_actions) squared = squared + grads[1].pow(2).sum(-1);
+        loss = loss + config_.gradient_penalty * squared.mean();
       }
       optimizer_->zero_grad();
       loss.backward();

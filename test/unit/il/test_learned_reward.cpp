@@ -311,5 +311,30 @@ TEST(LearnedReward, APpoRunTrainsOnAnotherRunsReward) {
   EXPECT_FALSE(std::filesystem::exists(refused));
 }
 
+// discriminator.state_only: a run learns f(S, Z, Z') (the gradient
+// penalty on the states alone) and exports a reward the actions do not
+// move.
+TEST(LearnedReward, AStateOnlyRunExportsARewardOfStatesAndOptions) {
+  const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  TrainerConfig config = tiny_config("hairl");
+  config.iterations = 2;
+  config.discriminator.state_only = true;
+  const std::string dir = fresh_dir("state_only");
+  Trainer trainer(config, demos, HAIRL_MODEL_DIR, dir);
+  std::atomic<bool> stop{false};
+  run_training(trainer, stop, [](const TrainerProgress& p) {
+    if (p.iteration == 1) EXPECT_TRUE(std::isfinite(p.discriminator_loss));
+  });
+  const LearnedReward reward(load_reward(trainer.files().reward));
+  EXPECT_TRUE(reward.checkpoint().discriminator->config().state_only);
+  const torch::Tensor raw = demo_tensor(demos.episodes[0].observations);
+  const int64_t rows = raw.size(0);
+  const torch::Tensor prev = torch::full({rows}, 4, torch::kLong);
+  const torch::Tensor option = torch::zeros({rows}, torch::kLong);
+  EXPECT_TRUE(reward.step_rewards(raw, prev, option, torch::zeros({rows, 3}))
+                  .equal(reward.step_rewards(raw, prev, option,
+                                             torch::ones({rows, 3}))));
+}
+
 }  // namespace
 }  // namespace hairl
