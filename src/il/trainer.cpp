@@ -434,7 +434,15 @@ void run_training(Trainer& trainer, const std::atomic<bool>& stop,
       trainer.checkpoint();
       return;
     }
-    const TrainerProgress p = trainer.iterate();
+    TrainerProgress p;
+    try {
+      p = trainer.iterate();
+    } catch (const c10::Error& e) {
+      // LibTorch's message goes on with a backtrace no user needs.
+      throw std::runtime_error("iteration " +
+                               std::to_string(trainer.iteration() + 1) +
+                               " failed in LibTorch: " + first_line(e.what()));
+    }
     if (progress) progress(p);
   }
 }

@@ -99,7 +99,8 @@ class Trainer {
 };
 
 // Trains until done or until `stop` is set (then checkpoints), calling
-// `progress` after every iteration.
+// `progress` after every iteration. A LibTorch error in an iteration comes
+// out as std::runtime_error naming the iteration, without its backtrace.
 void run_training(Trainer& trainer, const std::atomic<bool>& stop,
                   const std::function<void(const TrainerProgress&)>& progress);
 
