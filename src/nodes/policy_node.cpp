@@ -17,6 +17,7 @@
 #include "hairl/nn/threads.h"
 #include "hairl/rl/policy_runner.h"
 #include "hairl/ros/params.h"
+#include "hairl/sim/task.h"
 
 namespace {
 
@@ -60,7 +61,9 @@ class PolicyNode {
     auto runner = std::make_unique<hairl::PolicyRunner>(path, seed_);
     const std::string& task =
         expected_task_.empty() && runner_ ? runner_->task() : expected_task_;
-    if (!task.empty() && runner->task() != task) {
+    // A task's variants share its observations and actions (changed
+    // dynamics: a hopper policy runs in hopper_heavy_torso).
+    if (!task.empty() && !hairl::same_base_task(runner->task(), task)) {
       throw std::invalid_argument("checkpoint '" + path + "' is for " +
                                   runner->task() + "; this node runs " + task);
     }
