@@ -1,0 +1,11 @@
+task: hopper
+seed: 1
+env_steps: 3002368
+seconds: 499.7619762
+steps_per_second: 6007.595901
+checkpoint: /work/main/bench/results/experts/hopper_s1/expert.pt
+eval_episodes: 10
+eval_mean: 3368.86938
+eval_std: 1.890310032
+eval_min: 3364.668931
+eval_max: 3372.047114

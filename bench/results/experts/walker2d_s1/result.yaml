@@ -1,0 +1,11 @@
+task: walker2d
+seed: 1
+env_steps: 3002368
+seconds: 937.4199451
+steps_per_second: 3202.79936
+checkpoint: /work/main/bench/results/experts/walker2d_s1/expert.pt
+eval_episodes: 10
+eval_mean: 4952.557086
+eval_std: 34.60483388
+eval_min: 4885.727979
+eval_max: 4992.862685
