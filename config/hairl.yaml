@@ -227,7 +227,8 @@ antpush:
   # The demos carry the composed expert's stages; the paper's demos are
   # unsegmented, so the E-step runs and is scored against them.
   demo_labels: check
-  # The learned reward f alone (logit at tau 0.01, tau_H 0): AIRL's
+  # Nearly the learned reward f alone (logit at tau 0.01, tau_H 0, measured
+  # before airl_reward f, which is exactly that, existed): AIRL's
   # entropy term -tau log pi is what undoes the warm start here. With the
   # reference's softplus, -log(1 - D), the BC-warm-started policy (100 %
   # success) fell to 0 % by iteration 30-70 whatever the temperatures; with

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "hairl/il/demo_batch.h"
+#include "hairl/il/learned_reward.h"
 #include "hairl/nn/optimizer_state.h"
 #include "hairl/rl/collector.h"
 #include "hairl/rl/segments.h"

@@ -10,6 +10,21 @@
 
 namespace hairl {
 
+EpisodeTensors episode_tensors(const DemoEpisode& episode) {
+  const int64_t length = episode.length();
+  EpisodeTensors t;
+  t.observations =
+      torch::from_blob(const_cast<double*>(episode.observations.data()),
+                       {length, episode.observations.cols()}, torch::kDouble)
+          .clone();
+  t.actions = torch::from_blob(const_cast<double*>(episode.actions.data()),
+                               {length, episode.actions.cols()}, torch::kDouble)
+                  .to(torch::kFloat);
+  t.whole.starts = {0};
+  t.whole.lengths = {length};
+  return t;
+}
+
 DemoBatch select_demos(const Demonstrations& demos, uint64_t max_steps,
                        uint64_t seed, int options, bool check_labels,
                        const ControlLimits& limits) {

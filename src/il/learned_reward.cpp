@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "hairl/il/demo_batch.h"
 #include "hairl/il/estep.h"
 #include "hairl/rl/control_limits.h"
 #include "hairl/rl/rollout.h"
@@ -23,12 +24,10 @@ void LearnedReward::check_compatible(const std::string& name,
   const RewardCheckpoint& r = checkpoint_;
   if (!same_base_task(r.task, task) || r.observation_size != observation_size ||
       r.action_size != action_size) {
-    throw CheckpointError("reward '" + name + "' is for " + r.task + " (" +
-                          std::to_string(r.observation_size) +
-                          " observations, " + std::to_string(r.action_size) +
-                          " actions); expected " + task + " (" +
-                          std::to_string(observation_size) + " observations, " +
-                          std::to_string(action_size) + " actions)");
+    throw CheckpointError(
+        "reward '" + name + "' is for " +
+        task_with_sizes(r.task, r.observation_size, r.action_size) +
+        "; expected " + task_with_sizes(task, observation_size, action_size));
   }
   if (r.options() > 0 && (!option_policy || options != r.options())) {
     throw CheckpointError(
@@ -77,12 +76,11 @@ std::vector<EpisodeScore> score_episodes(const LearnedReward& reward,
   if (!same_base_task(demos.task, r.task) ||
       demos.observation_size != r.observation_size ||
       demos.action_size != r.action_size) {
-    throw CheckpointError("the reward is for " + r.task + " (" +
-                          std::to_string(r.observation_size) +
-                          " observations, " + std::to_string(r.action_size) +
-                          " actions); the demonstrations are " + demos.task +
-                          " (" + std::to_string(demos.observation_size) + ", " +
-                          std::to_string(demos.action_size) + ")");
+    throw std::invalid_argument(
+        "the reward is for " +
+        task_with_sizes(r.task, r.observation_size, r.action_size) +
+        "; the demonstrations are of " +
+        task_with_sizes(demos.task, demos.observation_size, demos.action_size));
   }
   const int options = r.options();
   std::vector<EpisodeScore> scores;
@@ -92,17 +90,11 @@ std::vector<EpisodeScore> score_episodes(const LearnedReward& reward,
     score.source = e.source;
     score.length = e.length();
     if (e.rewards.size() == length) score.true_return = e.total_reward();
-    const torch::Tensor raw =
-        torch::from_blob(const_cast<double*>(e.observations.data()),
-                         {length, demos.observation_size}, torch::kDouble)
-            .to(torch::kFloat);
-    const torch::Tensor executed = limits.clip(
-        torch::from_blob(const_cast<double*>(e.actions.data()),
-                         {length, demos.action_size}, torch::kDouble)
-            .to(torch::kFloat));
-    Segments one;
-    one.starts = {0};
-    one.lengths = {length};
+    // Raw float64 observations, as the run's demos were normalised.
+    const EpisodeTensors t = episode_tensors(e);
+    const torch::Tensor& raw = t.observations;
+    const torch::Tensor executed = limits.clip(t.actions);
+    const Segments& one = t.whole;
     torch::Tensor labels = torch::zeros({length}, torch::kLong);
     if (options > 0 && !e.options.empty()) {
       labels = torch::tensor(
@@ -138,8 +130,17 @@ std::vector<EpisodeScore> score_episodes(const LearnedReward& reward,
 
 double rank_correlation(const std::vector<double>& a,
                         const std::vector<double>& b) {
-  const size_t n = std::min(a.size(), b.size());
-  if (n < 2) return NAN;
+  if (a.size() != b.size()) {
+    throw std::invalid_argument(
+        "rank_correlation: " + std::to_string(a.size()) + " values against " +
+        std::to_string(b.size()));
+  }
+  const size_t n = a.size();
+  const auto is_nan = [](double v) { return std::isnan(v); };
+  if (n < 2 || std::any_of(a.begin(), a.end(), is_nan) ||
+      std::any_of(b.begin(), b.end(), is_nan)) {
+    return NAN;
+  }
   const auto ranks = [n](const std::vector<double>& v) {
     std::vector<size_t> order(n);
     std::iota(order.begin(), order.end(), 0);

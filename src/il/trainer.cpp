@@ -131,14 +131,20 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
        demos.observation_size != collector.observation_size() ||
        demos.action_size != collector.action_size())) {
     throw std::invalid_argument(
-        "the demonstrations are of " + demos.task + " (" +
-        std::to_string(demos.observation_size) + " observations, " +
-        std::to_string(demos.action_size) + " actions); the run trains " +
-        config.task + " (" + std::to_string(collector.observation_size()) +
-        ", " + std::to_string(collector.action_size()) + ")");
+        "the demonstrations are of " +
+        task_with_sizes(demos.task, demos.observation_size, demos.action_size) +
+        "; the run trains " +
+        task_with_sizes(config.task, collector.observation_size(),
+                        collector.action_size()));
   }
   if (s.algo.imitation == Imitation::kNone) {
-    s.demos.observations = torch::empty({0, collector.observation_size()});
+    if (!demos.episodes.empty()) {
+      throw std::invalid_argument(
+          "algo " + config.algo + " trains on the learned reward '" +
+          config.reward + "', not on demonstrations: give none");
+    }
+    s.demos.observations =
+        torch::empty({0, collector.observation_size()}, torch::kDouble);
     s.demos.actions = torch::empty({0, collector.action_size()});
   } else {
     s.demos = select_demos(demos, config.demo_steps,
@@ -434,13 +440,13 @@ void run_training(Trainer& trainer, const std::atomic<bool>& stop,
       trainer.checkpoint();
       return;
     }
+    const int next = trainer.iteration() + 1;
     TrainerProgress p;
     try {
       p = trainer.iterate();
     } catch (const c10::Error& e) {
       // LibTorch's message goes on with a backtrace no user needs.
-      throw std::runtime_error("iteration " +
-                               std::to_string(trainer.iteration() + 1) +
+      throw std::runtime_error("iteration " + std::to_string(next) +
                                " failed in LibTorch: " + first_line(e.what()));
     }
     if (progress) progress(p);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "hairl/il/demo_batch.h"
 #include "hairl/il/estep.h"
 #include "hairl/il/trainer.h"
 #include "hairl/rl/segments.h"
@@ -70,21 +71,12 @@ std::vector<std::vector<int64_t>> Trainer::infer_options(
   }
   std::vector<std::vector<int64_t>> labels;
   for (const DemoEpisode& e : demos.episodes) {
-    const int64_t length = e.length();
-    const torch::Tensor obs =
-        torch::from_blob(const_cast<double*>(e.observations.data()),
-                         {length, demos.observation_size}, torch::kDouble);
-    const torch::Tensor actions =
-        torch::from_blob(const_cast<double*>(e.actions.data()),
-                         {length, demos.action_size}, torch::kDouble)
-            .to(torch::kFloat);
-    Segments one;
-    one.starts = {0};
-    one.lengths = {length};
-    const torch::Tensor options = viterbi_options(
-        *policy, policy->normalize(obs), s.limits->clip(actions), one);
+    const EpisodeTensors t = episode_tensors(e);
+    const torch::Tensor options =
+        viterbi_options(*policy, policy->normalize(t.observations),
+                        s.limits->clip(t.actions), t.whole);
     labels.emplace_back(options.data_ptr<int64_t>(),
-                        options.data_ptr<int64_t>() + length);
+                        options.data_ptr<int64_t>() + options.numel());
   }
   return labels;
 }

@@ -12,6 +12,7 @@
 #include "hairl/il/adversarial_reward.h"
 #include "hairl/il/behaviour_cloning.h"
 #include "hairl/il/demo_batch.h"
+#include "hairl/il/learned_reward.h"
 #include "hairl/il/trainer.h"
 #include "hairl/io/run_record.h"
 #include "hairl/nn/posterior.h"
@@ -64,8 +65,9 @@ struct Trainer::State {
   Policy& policy() { return run->policy; }
   const Policy& policy() const { return run->policy; }
   int options() const { return run->policy->num_options(); }
+  // The E-step's posterior labels demos, which ppo and option_ppo have none of.
   bool trains_posterior() const {
-    return algo.hierarchical &&
+    return algo.hierarchical && algo.imitation != Imitation::kNone &&
            (algo.directed_info || config.e_step == EStep::kPosterior);
   }
 

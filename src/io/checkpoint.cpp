@@ -97,12 +97,11 @@ void check_compatible(const PolicyCheckpoint& checkpoint,
   if (!same_base_task(checkpoint.task, task) ||
       p.observation_size() != observation_size ||
       p.action_size() != action_size) {
-    throw CheckpointError(
-        "checkpoint '" + path + "' is for " + checkpoint.task + " (" +
-        std::to_string(p.observation_size()) + " observations, " +
-        std::to_string(p.action_size()) + " actions); expected " + task + " (" +
-        std::to_string(observation_size) + " observations, " +
-        std::to_string(action_size) + " actions)");
+    throw CheckpointError("checkpoint '" + path + "' is for " +
+                          task_with_sizes(checkpoint.task, p.observation_size(),
+                                          p.action_size()) +
+                          "; expected " +
+                          task_with_sizes(task, observation_size, action_size));
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "archive_values.h"
 #include "hairl/core/text.h"
+#include "hairl/sim/task.h"
 
 namespace hairl {
 
@@ -37,6 +38,11 @@ RewardCheckpoint read_reward(const std::string& data, const std::string& path) {
                           std::to_string(action_size) + " actions, " +
                           std::to_string(options) + " options)");
   }
+  try {
+    make_task(reward.task);
+  } catch (const std::invalid_argument& e) {
+    throw CheckpointError("checkpoint '" + path + "' is for " + e.what());
+  }
   reward.observation_size = static_cast<int>(observation_size);
   reward.action_size = static_cast<int>(action_size);
   try {
@@ -61,6 +67,13 @@ RewardCheckpoint read_reward(const std::string& data, const std::string& path) {
   reward.normalizer.var =
       read_tensor(archive, path, "obs_var", {observation_size});
   reward.normalizer.count = read_tensor(archive, path, "obs_count", {1});
+  if (!torch::isfinite(reward.normalizer.mean).all().item<bool>() ||
+      !(reward.normalizer.var >= 0).all().item<bool>() ||
+      !torch::isfinite(reward.normalizer.var).all().item<bool>()) {
+    throw CheckpointError("checkpoint '" + path +
+                          "': its observation normaliser has non-finite "
+                          "values or a negative variance");
+  }
   return reward;
 }
 }  // namespace

@@ -156,11 +156,21 @@ class Training {
     run.config_file = config_path_;
     run.task = req.task.empty() ? defaults_.task : req.task;
     run.algo = req.algo.empty() ? defaults_.algo : req.algo;
-    run.reward = req.reward.empty() ? defaults_.reward : req.reward;
-    // A run on a learned reward takes no demos: ~demos does not apply.
-    run.demos = !req.demos.empty()   ? req.demos
-                : run.reward.empty() ? defaults_.demos
-                                     : std::vector<std::string>();
+    // ~reward is for the algos that train on a learned reward, ~demos for
+    // the others (a request's own fields are taken as given and checked).
+    bool on_reward = false;
+    try {
+      on_reward = !run.algo.empty() && hairl::algorithm(run.algo).imitation ==
+                                           hairl::Imitation::kNone;
+    } catch (const std::invalid_argument&) {
+      // start_run names the unknown algo.
+    }
+    run.reward = !req.reward.empty() ? req.reward
+                 : on_reward         ? defaults_.reward
+                                     : std::string();
+    run.demos = !req.demos.empty() ? req.demos
+                : on_reward        ? std::vector<std::string>()
+                                   : defaults_.demos;
     run.seed = static_cast<uint64_t>(req.seed >= 0 ? req.seed : defaults_.seed);
     const int iterations =
         req.iterations > 0 ? req.iterations : defaults_.iterations;

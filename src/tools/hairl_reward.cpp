@@ -48,20 +48,27 @@ void info(const std::string& path) {
   }
   const char* form = "f (AIRL's disentangled reward)";
   if (r.form == hairl::RewardForm::kSigmoid) {
-    form = "sigmoid(f), D without the policy's term (airl_reward d)";
+    form = "sigmoid(f), AIRL's D without the policy's term (airl_reward d)";
   } else if (r.form == hairl::RewardForm::kSoftplus) {
-    form = "softplus(f) = -log(1 - D) without the policy's term";
+    form =
+        "softplus(f) = -log(1 - D) (GAIL's; AIRL's airl_reward softplus "
+        "without the policy's term)";
   }
   std::printf("  a step's reward: %s\n", form);
   std::string hidden;
   for (int h : config.hidden) {
     hidden += (hidden.empty() ? "" : ", ") + std::to_string(h);
   }
-  std::printf("  network: hidden [%s], %s\n", hidden.c_str(),
-              hairl::enum_name(config.activation));
+  std::printf(
+      "  network: hidden [%s], %s; states normalised by the running "
+      "statistics of %.0f observations\n",
+      hidden.c_str(), hairl::enum_name(config.activation),
+      r.normalizer.count.item<double>());
   if (r.absorbing) {
-    std::printf("  the absorbing state's reward (after a termination): %.4f\n",
-                reward.absorbing_reward().item<double>());
+    std::printf(
+        "  the absorbing state's reward (after a termination, "
+        "discounted by the training run's gamma): %.4f\n",
+        reward.absorbing_reward().item<double>());
   } else {
     std::printf("  no absorbing state's reward (termination ends the sum)\n");
   }
@@ -122,7 +129,8 @@ int eval(const std::string& path, const std::vector<std::string>& bags,
                   rho);
     }
   } else {
-    std::printf("; the bags hold no rewards: no true returns to compare\n");
+    std::printf("; %zu of them have no recorded rewards: no rank correlation\n",
+                learned.size() - truth.size());
   }
   return 0;
 }

@@ -111,7 +111,6 @@ int main(int argc, char** argv) {
         }
         i += 2;
       }
-      if (request.demos.empty() && request.reward.empty()) return usage();
     }
     hairl::StartedRun run = hairl::start_run(request);
     for (const std::string& w : run.warnings) {

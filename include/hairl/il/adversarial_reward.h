@@ -11,9 +11,9 @@
 #include <memory>
 #include <vector>
 
-#include "hairl/il/learned_reward.h"
 #include "hairl/il/progress.h"
 #include "hairl/il/trainer_config.h"
+#include "hairl/io/reward_checkpoint.h"
 #include "hairl/nn/discriminator.h"
 #include "hairl/nn/policy.h"
 #include "hairl/rl/rollout.h"

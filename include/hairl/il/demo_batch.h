@@ -37,6 +37,16 @@ struct DemoBatch {
   void load(torch::serialize::InputArchive& archive);
 };
 
+// One demo episode as tensors, for what looks at episodes one by one
+// (Viterbi labels, a learned reward's scores): its raw observations (T, D)
+// float64 and its actions (T, A) float, as recorded (unclipped), and the
+// episode as one sequence.
+struct EpisodeTensors {
+  torch::Tensor observations, actions;
+  Segments whole;
+};
+EpisodeTensors episode_tensors(const DemoEpisode& episode);
+
 // Whole episodes of `demos`, shuffled by `seed`, until `max_steps` steps
 // (0: all). With `options` > 0 and annotated demos their labels (each in
 // 0..options-1) become `labels`, or `true_labels` with `check_labels`.

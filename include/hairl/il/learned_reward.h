@@ -64,15 +64,16 @@ struct EpisodeScore {
 // Every episode of `demos` under `reward`, its actions clipped by `limits`
 // as executed. A reward over options takes an episode's labels, or, for an
 // unlabelled one, the options `labeller` decodes (Viterbi); throws
-// std::invalid_argument naming the episode when it has neither.
-// CheckpointError when the demos' task or sizes differ from the reward's.
+// std::invalid_argument naming the episode when it has neither, or when
+// the demos' task or sizes differ from the reward's.
 std::vector<EpisodeScore> score_episodes(const LearnedReward& reward,
                                          const Demonstrations& demos,
                                          const ControlLimits& limits,
                                          PolicyImpl* labeller);
 
 // Spearman's rank correlation of `a` and `b` (ties take their mean rank);
-// NaN for fewer than 2 pairs or a constant side.
+// NaN for fewer than 2 pairs, a NaN among them or a constant side. Throws
+// std::invalid_argument for sides of different lengths.
 double rank_correlation(const std::vector<double>& a,
                         const std::vector<double>& b);
 

@@ -110,5 +110,9 @@ std::vector<std::string> task_names();
 // one is the other, or both are variants of one base task. Throws
 // std::invalid_argument for an unknown name.
 bool same_base_task(const std::string& a, const std::string& b);
+// "hopper (11 observations, 3 actions)": what a checkpoint, a reward or
+// demos are for, in the messages that refuse a misfit.
+std::string task_with_sizes(const std::string& task, int observations,
+                            int actions);
 
 }  // namespace hairl

@@ -42,8 +42,14 @@ std::unique_ptr<Task> make_task(const std::string& name,
   return found->second(options);
 }
 
+std::string task_with_sizes(const std::string& task, int observations,
+                            int actions) {
+  return task + " (" + std::to_string(observations) + " observations, " +
+         std::to_string(actions) + " actions)";
+}
+
 bool same_base_task(const std::string& a, const std::string& b) {
-  return a == b || make_task(a)->base_task() == make_task(b)->base_task();
+  return make_task(a)->base_task() == make_task(b)->base_task();
 }
 
 }  // namespace hairl

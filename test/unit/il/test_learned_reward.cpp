@@ -176,7 +176,10 @@ TEST(LearnedReward, ScoresDemoEpisodesAndRanksThem) {
   for (size_t e = 0; e < scores.size(); ++e) {
     const DemoEpisode& episode = demos.episodes[e];
     const int64_t length = episode.length();
-    const torch::Tensor raw = demo_tensor(episode.observations);
+    // The raw float64 observations, as a run normalises its demos.
+    const torch::Tensor raw =
+        torch::from_blob(const_cast<double*>(episode.observations.data()),
+                         {length, episode.observations.cols()}, torch::kDouble);
     const torch::Tensor zeros = torch::zeros({length}, torch::kLong);
     const double sum =
         flat.step_rewards(raw, zeros, zeros,
@@ -208,7 +211,8 @@ TEST(LearnedReward, ScoresDemoEpisodesAndRanksThem) {
   EXPECT_THROW(score_episodes(options, demos, limits, nullptr),
                std::invalid_argument);
   Demonstrations walker = scripted_demos("walker2d", 1, 10);
-  EXPECT_THROW(score_episodes(flat, walker, limits, nullptr), CheckpointError);
+  EXPECT_THROW(score_episodes(flat, walker, limits, nullptr),
+               std::invalid_argument);
 }
 
 TEST(LearnedReward, RankCorrelationIsSpearmans) {
@@ -219,6 +223,8 @@ TEST(LearnedReward, RankCorrelationIsSpearmans) {
               1e-12);
   EXPECT_TRUE(std::isnan(rank_correlation({1}, {2})));
   EXPECT_TRUE(std::isnan(rank_correlation({1, 1, 1}, {1, 2, 3})));
+  EXPECT_TRUE(std::isnan(rank_correlation({1, NAN, 3}, {1, 2, 3})));
+  EXPECT_THROW(rank_correlation({1, 2, 3}, {1, 2}), std::invalid_argument);
 }
 
 // Every adversarial run writes reward.pt at its checkpoints; option_ppo

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -258,11 +259,7 @@ TEST(Trainer, TheDAndFGateTrainsFWhileLogPiAloneSeparates) {
 
 TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
-  const auto run_dir = [](const std::string& algo) {
-    return (std::filesystem::temp_directory_path() /
-            ("hairl_test_algo_" + algo))
-        .string();
-  };
+  std::map<std::string, std::string> rewards;  // of the runs so far
   for (const std::string& algo : algorithm_names()) {
     SCOPED_TRACE(algo);
     TrainerConfig config = tiny_config(algo);
@@ -272,7 +269,7 @@ TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
         imitation == Imitation::kAirl || imitation == Imitation::kGail;
     // ppo and option_ppo train on rewards the runs before them learned.
     if (imitation == Imitation::kNone) {
-      config.reward = run_dir(algo == "ppo" ? "airl" : "hairl") + "/reward.pt";
+      config.reward = rewards.at(algo == "ppo" ? "airl" : "hairl");
     }
     const std::string dir = fresh_dir("algo_" + algo);
     Trainer trainer(config,
@@ -305,6 +302,7 @@ TEST(Trainer, EveryAlgorithmRunsAndWritesItsFiles) {
     }
     // The adversarial algos' learned reward, a product of the run.
     EXPECT_EQ(std::filesystem::exists(trainer.files().reward), adversarial);
+    rewards[algo] = trainer.files().reward;
     EXPECT_EQ(trainer.policy()->num_options(),
               algorithm(algo).hierarchical ? 4 : 1);
     // An option policy's report has the sampled-options figures beside the

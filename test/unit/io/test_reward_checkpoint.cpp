@@ -89,6 +89,18 @@ TEST_F(RewardCheckpointTest, DamagedAndForeignFilesAreRefused) {
   std::ofstream(dir_ + "/flipped.pt", std::ios::binary) << flipped;
   EXPECT_NE(load_error(dir_ + "/flipped.pt").find("is corrupt"),
             std::string::npos);
+  // A reward of an unknown task, or with a broken normaliser.
+  RewardCheckpoint other = reward_;
+  other.task = "cheetah";
+  save_reward(dir_ + "/cheetah.pt", other);
+  EXPECT_NE(load_error(dir_ + "/cheetah.pt").find("unknown task 'cheetah'"),
+            std::string::npos)
+      << load_error(dir_ + "/cheetah.pt");
+  other = reward_;
+  other.normalizer.var = -reward_.normalizer.var;
+  save_reward(dir_ + "/negative.pt", other);
+  EXPECT_NE(load_error(dir_ + "/negative.pt").find("negative variance"),
+            std::string::npos);
   // A policy checkpoint is not a reward, and a reward is not a policy.
   PolicyConfig config;
   config.actor_hidden = {8};
