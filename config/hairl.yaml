@@ -18,7 +18,10 @@ demo_steps: 1000          # whole demo episodes, shuffled by seed, up to this ma
 # A learned reward, a run's reward.pt (every adversarial run writes one
 # beside policy.pt), for algo ppo or option_ppo to train a fresh policy on:
 # no demos, no discriminator. A reward over N options needs option_ppo with
-# policy.options N; one of another task or sizes is refused.
+# policy.options N; one of another task or sizes is refused. These algos use
+# the task, seed, iterations, policy, ppo, evaluation and threads settings
+# only (the imitation settings below do not apply; config/reward_ppo.yaml
+# sets PPO from scratch).
 reward: ""
 # E-step for unannotated demos (annotated ones skip it): viterbi, the MAP
 # option path under the current policy (the reference's default), or
