@@ -10,7 +10,9 @@
 # 2. PPO from scratch on each learned reward (config/reward_ppo.yaml:
 #    option_ppo on H-AIRL's, ppo on AIRL's and GAIL's), in the changed task
 #    and, as a control of the reward itself, in hopper;
-# 3. direct imitation: H-AIRL on the original demos in the changed task.
+# 3. direct imitation: H-AIRL on the original demos in the changed task;
+# 4. the policies of step 1, unchanged, in the changed task (20
+#    deterministic episodes of hairl_evaluate --task, the report's seeds).
 #
 # Runs resume where they stopped (finished ones are skipped); PARALLEL runs
 # at once (default 2, one thread each). Each finished run of 2 and 3 appends
@@ -32,7 +34,8 @@ changed=hopper_heavy_torso
 mkdir -p "$out"
 [ -f "$csv" ] || echo "task,method,reward_from,seed,iterations,env_steps,seconds,final_mean,final_std,final_min,final_max,best_eval_return" > "$csv"
 tool="${HAIRL_TRAIN:-$ws/devel/bin/hairl_train}"
-export out csv tool repo
+evaluate="$(dirname "$tool")/hairl_evaluate"
+export out csv tool evaluate repo changed
 
 # A learned reward's run: NAME CONFIG ALGO SEED.
 reward_run() {
@@ -51,7 +54,20 @@ use_run() {
   echo "$task,$method,$from,$seed,$(result_value "$d" iterations),$(result_value "$d" env_steps),$(result_value "$d" seconds),$(result_value "$d" final_mean),$(result_value "$d" final_std),$(result_value "$d" final_min),$(result_value "$d" final_max),$(result_value "$d" best_eval_return)" >> "$csv"
   echo "done $name: $(result_value "$d" final_mean) +- $(result_value "$d" final_std)"
 }
-export -f resumable_run result_value reward_run use_run
+# Step 4: the policy of reward run NAME evaluated in the changed task.
+policy_row() {
+  local name=$1 method=$2 seed=$3 d="$out/$1"
+  [ -f "$d/result.yaml" ] || return 0
+  grep -q "^$changed,policy_of_$method,$method,$seed," "$csv" && return 0
+  local line
+  line=$("$evaluate" "$d/policy.pt" --episodes 20 --task "$changed" | tail -n 1)
+  # "20 deterministic episodes of P on T: M +- S (min A, max B)"
+  local stats
+  stats=$(sed -E 's/.*: ([-0-9.]+) \+- ([-0-9.]+) \(min ([-0-9.]+), max ([-0-9.]+)\).*/\1,\2,\3,\4/' <<< "$line")
+  echo "$changed,policy_of_$method,$method,$seed,,,,$stats," >> "$csv"
+  echo "policy of $name in $changed: $line"
+}
+export -f resumable_run result_value reward_run use_run policy_row
 
 seeds=${SEEDS:-0 1 2}
 jobs=()
@@ -75,3 +91,7 @@ for seed in $seeds; do
   jobs+=("use_run ${changed}_hairl_s$seed $changed hairl_on_original_demos none $seed $repo/config/hairl.yaml --algo hairl --demos $repo/data/demos/hopper.bag ${ITERATIONS:+--iterations $ITERATIONS}")
 done
 printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c '"$@"' _
+
+for seed in $seeds; do
+  for from in hairl hairl_state_only airl gail; do policy_row "hopper_${from}_s$seed" "$from" "$seed"; done
+done
