@@ -29,9 +29,11 @@ std::unique_ptr<AdversarialReward> AdversarialReward::make(
     case Imitation::kGail:
       return std::make_unique<GailReward>(config, std::move(policy), limits);
     case Imitation::kBc:
+    case Imitation::kNone:
       break;
   }
-  throw std::logic_error("behaviour cloning has no adversarial reward");
+  throw std::logic_error(std::string(enum_name(imitation)) +
+                         " has no adversarial reward");
 }
 
 AdversarialReward::AdversarialReward(const TrainerConfig& config, Policy policy,

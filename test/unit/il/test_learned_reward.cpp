@@ -329,7 +329,9 @@ TEST(LearnedReward, AStateOnlyRunExportsARewardOfStatesAndOptions) {
   Trainer trainer(config, demos, HAIRL_MODEL_DIR, dir);
   std::atomic<bool> stop{false};
   run_training(trainer, stop, [](const TrainerProgress& p) {
-    if (p.iteration == 1) EXPECT_TRUE(std::isfinite(p.discriminator_loss));
+    if (p.iteration == 1) {
+      EXPECT_TRUE(std::isfinite(p.discriminator_loss));
+    }
   });
   const LearnedReward reward(load_reward(trainer.files().reward));
   EXPECT_TRUE(reward.checkpoint().discriminator->config().state_only);
