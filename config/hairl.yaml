@@ -209,6 +209,10 @@ discriminator:
   # f(S, Z, Z') without the action, like AIRL's state-only reward (the
   # one that transfers to changed dynamics in AIRL's experiments).
   state_only: false
+  # AIRL's shaped f = g + gamma h(S') - h(S) (h a potential of the state,
+  # gamma ppo.gamma): h takes up the expert's value, so g can be a reward of
+  # the task rather than the expert's advantage; reward.pt keeps g alone.
+  shaped: false
 
 posterior:
   hidden: 64              # GRU, reference 2 layers of 64

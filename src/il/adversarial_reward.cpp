@@ -18,6 +18,27 @@ namespace {
 torch::Tensor logit_of(const torch::Tensor& f, const torch::Tensor& term) {
   return term.defined() ? f - term : f;
 }
+
+// Each step's successor and where its episode ended, for the shaped f:
+// S_{t+1} is the next step's row or, after the last step, S_T.
+struct Successors {
+  torch::Tensor observations, ended;
+};
+Successors rollout_successors(const Rollout& rollout) {
+  return {torch::cat({rollout.observations.slice(0, rollout.envs),
+                      rollout.last_observations}),
+          rollout.terminated.logical_or(rollout.truncated)};
+}
+// A demo's rows are its episodes one after another: S_{t+1} is the next
+// row, and an episode's last row has none.
+Successors demo_successors(const torch::Tensor& normalized,
+                           const Segments& episodes) {
+  torch::Tensor ended = torch::zeros({normalized.size(0)}, torch::kBool);
+  for (int64_t e = 0; e < episodes.count(); ++e) {
+    ended[episodes.row(e, episodes.lengths[e] - 1)] = true;
+  }
+  return {normalized.roll(-1, 0), ended};
+}
 }  // namespace
 
 std::unique_ptr<AdversarialReward> AdversarialReward::make(
@@ -59,6 +80,9 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
                               at::Generator& generator, TrainerProgress& p) {
   const torch::Tensor demo_prev =
       previous_options(labels, demos.segments, policy_->initial_option());
+  const Successors demo_successor =
+      demo_successors(demo_normalized, demos.segments);
+  const Successors policy_successor = rollout_successors(rollout);
   // The discriminator sees the executed actions.
   const torch::Tensor policy_actions = limits_.clip(rollout.actions);
   const torch::Tensor& demo_actions = demos.actions;
@@ -86,11 +110,13 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
   };
   const auto accuracy = [&] {
     torch::NoGradGuard no_grad;
-    const torch::Tensor expert_f = discriminator_->forward(
-        demo_normalized, demo_prev, labels, demo_actions);
+    const torch::Tensor expert_f =
+        f(demo_normalized, demo_successor.observations, demo_successor.ended,
+          demo_prev, labels, demo_actions);
     const torch::Tensor policy_f =
-        discriminator_->forward(rollout.observations, rollout.prev_options,
-                                rollout.options, policy_actions);
+        f(rollout.observations, policy_successor.observations,
+          policy_successor.ended, rollout.prev_options, rollout.options,
+          policy_actions);
     const torch::Tensor expert_logit = logit_of(expert_f, demo_term);
     const torch::Tensor policy_logit = logit_of(policy_f, policy_term);
     return Accuracy{(expert_logit > 0).to(torch::kDouble).mean().item<double>(),
@@ -150,13 +176,17 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
         if (penalise_actions) expert_act.requires_grad_(true);
       }
       const torch::Tensor expert_f =
-          discriminator_->forward(expert_obs, demo_prev.index_select(0, ei),
-                                  labels.index_select(0, ei), expert_act);
+          f(expert_obs, demo_successor.observations.index_select(0, ei),
+            demo_successor.ended.index_select(0, ei),
+            demo_prev.index_select(0, ei), labels.index_select(0, ei),
+            expert_act);
       const torch::Tensor policy_f =
-          discriminator_->forward(rollout.observations.index_select(0, pi),
-                                  rollout.prev_options.index_select(0, pi),
-                                  rollout.options.index_select(0, pi),
-                                  policy_actions.index_select(0, pi));
+          f(rollout.observations.index_select(0, pi),
+            policy_successor.observations.index_select(0, pi),
+            policy_successor.ended.index_select(0, pi),
+            rollout.prev_options.index_select(0, pi),
+            rollout.options.index_select(0, pi),
+            policy_actions.index_select(0, pi));
       const torch::Tensor expert_logit =
           logit_of(expert_f, rows_of(demo_term, ei));
       const torch::Tensor policy_logit =
@@ -197,17 +227,33 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
 torch::Tensor AdversarialReward::rewards(const Rollout& rollout) {
   torch::NoGradGuard no_grad;
   const torch::Tensor executed = limits_.clip(rollout.actions);
-  const torch::Tensor f = discriminator_->forward(
-      rollout.observations, rollout.prev_options, rollout.options, executed);
+  const Successors next = rollout_successors(rollout);
+  const torch::Tensor rollout_f =
+      f(rollout.observations, next.observations, next.ended,
+        rollout.prev_options, rollout.options, executed);
   // f alone (airl_reward f) leaves out the policy's term.
   torch::Tensor rewards = reward_of(
-      rewards_logit() ? logit_of(f, rollout_policy_term(rollout, executed))
-                      : f);
+      rewards_logit()
+          ? logit_of(rollout_f, rollout_policy_term(rollout, executed))
+          : rollout_f);
   if (config_.absorbing) {
     rewards = with_absorbing(rewards, rollout.terminated, config_.ppo.gamma,
                              reward_of(discriminator_->absorbing()));
   }
   return rewards;
+}
+
+torch::Tensor AdversarialReward::f(const torch::Tensor& normalized,
+                                   const torch::Tensor& next_normalized,
+                                   const torch::Tensor& ended,
+                                   const torch::Tensor& prev_option,
+                                   const torch::Tensor& option,
+                                   const torch::Tensor& action) {
+  const torch::Tensor g =
+      discriminator_->forward(normalized, prev_option, option, action);
+  if (!config_.discriminator.shaped) return g;
+  return g + discriminator_->shaping(normalized, next_normalized, ended,
+                                     config_.ppo.gamma);
 }
 
 double AdversarialReward::absorbing_reward() const {

@@ -30,6 +30,11 @@ DiscriminatorImpl::DiscriminatorImpl(int observation_size, int action_size,
       "network", Mlp(observation_size + (config.state_only ? 0 : action_size),
                      config.hidden, outputs, config.activation));
   absorbing_ = register_parameter("absorbing", torch::zeros({}));
+  if (config.shaped) {
+    potential_ = register_module(
+        "potential",
+        Mlp(observation_size, config.hidden, 1, config.activation));
+  }
 }
 
 torch::Tensor DiscriminatorImpl::forward(const torch::Tensor& normalized,
@@ -41,6 +46,17 @@ torch::Tensor DiscriminatorImpl::forward(const torch::Tensor& normalized,
   if (options_ == 0) return all.squeeze(-1);
   const torch::Tensor pair = prev_option * options_ + option;
   return all.gather(-1, pair.unsqueeze(-1)).squeeze(-1);
+}
+
+torch::Tensor DiscriminatorImpl::shaping(const torch::Tensor& normalized,
+                                         const torch::Tensor& next_normalized,
+                                         const torch::Tensor& ended,
+                                         double gamma) {
+  if (!config_.shaped) return torch::zeros({normalized.size(0)});
+  const torch::Tensor h = potential_->forward(normalized).squeeze(-1);
+  const torch::Tensor next_h =
+      potential_->forward(next_normalized).squeeze(-1).masked_fill(ended, 0);
+  return gamma * next_h - h;
 }
 
 torch::Tensor log_d(const torch::Tensor& logit) {

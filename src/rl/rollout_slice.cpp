@@ -216,9 +216,8 @@ SliceRollout RolloutSlice::collect(PolicyImpl& policy, int steps,
                     .to(torch::kBool);
   r.truncation_value =
       torch::from_blob(truncation_value.data(), {total}).clone();
-  r.last_value = high_level_value(
-      policy, policy.normalize(to_tensor(batch_.observations())),
-      prev_options_);
+  r.last_observations = policy.normalize(to_tensor(batch_.observations()));
+  r.last_value = high_level_value(policy, r.last_observations, prev_options_);
   return out;
 }
 

@@ -50,8 +50,9 @@ class AdversarialReward {
   double absorbing_reward() const;
 
   // The reward as learned so far, as a product of the run (reward.pt) of
-  // `algo` on `task` after `training_steps` steps: f, with the policy's
-  // observation normaliser, which f sees observations through.
+  // `algo` on `task` after `training_steps` steps: f (g when shaped, the
+  // potential left out), with the policy's observation normaliser, which f
+  // sees observations through.
   RewardCheckpoint exported(const std::string& task, const std::string& algo,
                             uint64_t training_steps) const;
 
@@ -82,6 +83,13 @@ class AdversarialReward {
   const ControlLimits& limits_;
 
  private:
+  // f of each row: g, plus gamma h(S') - h(S) when shaped (S' the row's
+  // successor, `ended` where it has none).
+  torch::Tensor f(const torch::Tensor& normalized,
+                  const torch::Tensor& next_normalized,
+                  const torch::Tensor& ended, const torch::Tensor& prev_option,
+                  const torch::Tensor& option, const torch::Tensor& action);
+
   Discriminator discriminator_{nullptr};
   std::unique_ptr<torch::optim::Adam> optimizer_;
 };

@@ -26,12 +26,18 @@ struct DiscriminatorConfig {
   // f(S, Z, Z') without the action: a reward of states and option choices
   // only, like AIRL's state-only reward (what transfers to new dynamics).
   bool state_only = false;
+  // AIRL's shaped form (Fu et al. 2018): f = g + gamma h(S') - h(S), with g
+  // the network above and h a potential of the state. At the optimum h
+  // takes up the expert's value and g the reward, where an unshaped f is
+  // the expert's advantage; g alone is the exported reward.
+  bool shaped = false;
 
   template <class V>
   void visit(V& v) {
     v("hidden", hidden);
     v("activation", activation);
     v("state_only", state_only);
+    v("shaped", shaped);
   }
   void validate() const;
 };
@@ -42,8 +48,9 @@ class DiscriminatorImpl : public torch::nn::Module {
   DiscriminatorImpl(int observation_size, int action_size, int options,
                     const DiscriminatorConfig& config);
 
-  // f for each row; prev_option in 0..N (N: the episode's first step),
-  // option in 0..N-1; both ignored by a flat discriminator.
+  // g for each row (f itself unless shaped); prev_option in 0..N (N: the
+  // episode's first step), option in 0..N-1; both ignored by a flat
+  // discriminator.
   torch::Tensor forward(const torch::Tensor& normalized,
                         const torch::Tensor& prev_option,
                         const torch::Tensor& option,
@@ -56,6 +63,13 @@ class DiscriminatorImpl : public torch::nn::Module {
   // a negative one teaches it to fall).
   torch::Tensor absorbing() const { return absorbing_; }
 
+  // What the shaped f adds to g: gamma h(S') - h(S), with h(S') taken as 0
+  // where the episode `ended` at the step (terminated or cut: a demo's
+  // last observation has no successor to score). 0 unless shaped.
+  torch::Tensor shaping(const torch::Tensor& normalized,
+                        const torch::Tensor& next_normalized,
+                        const torch::Tensor& ended, double gamma);
+
   int options() const { return options_; }
   const DiscriminatorConfig& config() const { return config_; }
 
@@ -63,6 +77,7 @@ class DiscriminatorImpl : public torch::nn::Module {
   DiscriminatorConfig config_;
   int options_;
   Mlp network_{nullptr};
+  Mlp potential_{nullptr};  // h, when shaped
   torch::Tensor absorbing_;
 };
 TORCH_MODULE(Discriminator);

@@ -33,6 +33,8 @@ struct Rollout {
   torch::Tensor truncation_value;  // (T*B)
   // V(S_T, Z_{T-1}) after the last step, to bootstrap the unfinished tail.
   torch::Tensor last_value;  // (B)
+  // S_T normalised as `observations`: with them, each step's successor.
+  torch::Tensor last_observations;  // (B, D)
 
   // Episodes that finished during the rollout: true return and length.
   std::vector<double> episode_returns;
@@ -63,7 +65,8 @@ inline const std::vector<RolloutTensor>& rollout_tensors() {
       {"terminated", &Rollout::terminated, true},
       {"truncated", &Rollout::truncated, true},
       {"truncation_value", &Rollout::truncation_value, true},
-      {"last_value", &Rollout::last_value, false}};
+      {"last_value", &Rollout::last_value, false},
+      {"last_observations", &Rollout::last_observations, false}};
   return tensors;
 }
 

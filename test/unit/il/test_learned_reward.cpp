@@ -34,6 +34,8 @@ Rollout random_rollout(int rows, int observations, int actions, int options) {
   r.log_prob_low = torch::randn({rows});
   r.terminated = torch::zeros({rows}, torch::kBool);
   r.terminated[rows - 1] = true;
+  r.truncated = torch::zeros({rows}, torch::kBool);
+  r.last_observations = torch::randn({1, observations});
   return r;
 }
 
@@ -72,6 +74,49 @@ TEST(LearnedReward, AirlsRewardFormsAndItsExportedF) {
     EXPECT_TRUE(
         torch::allclose(reward->rewards(rollout), expected, 1e-6, 1e-6));
   }
+}
+
+// discriminator.shaped: the policy is paid the shaped f's logit,
+// g + gamma h(S') - h(S) - log pi, S' each step's successor (h(S') 0 where
+// the episode ended, S_T after the last step); the export is g alone.
+TEST(LearnedReward, AShapedRewardPaysTheShapedFAndExportsG) {
+  torch::manual_seed(0);
+  const test::TaskFixture fixture = test::load_task("hopper");
+  const ControlLimits limits(*fixture.model);
+  TrainerConfig config = tiny_config("hairl");
+  config.policy.kind = PolicyKind::kOption;
+  config.airl_reward = AirlRewardForm::kLogit;
+  config.airl_temperature = 0.3;
+  config.airl_option_temperature = 0.7;
+  config.discriminator.shaped = true;
+  const Policy policy = make_policy(11, 3, config.policy);
+  Rollout rollout = random_rollout(12, 11, 3, 4);
+  rollout.terminated[5] = true;  // an episode ends mid-rollout
+  const auto reward =
+      AdversarialReward::make(Imitation::kAirl, config, policy, limits);
+  RewardCheckpoint exported = reward->exported("hopper", "hairl", 7);
+  EXPECT_TRUE(exported.discriminator->config().shaped);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor g = exported.discriminator->forward(
+      rollout.observations, rollout.prev_options, rollout.options,
+      limits.clip(rollout.actions));
+  const torch::Tensor next =
+      torch::cat({rollout.observations.slice(0, 1), rollout.last_observations});
+  const torch::Tensor shaping = exported.discriminator->shaping(
+      rollout.observations, next, rollout.terminated, config.ppo.gamma);
+  EXPECT_GT(shaping.abs().min().item<float>(), 0);
+  const torch::Tensor expected =
+      g + shaping - (0.7 * rollout.log_prob_high + 0.3 * rollout.log_prob_low);
+  EXPECT_TRUE(torch::allclose(reward->rewards(rollout), expected, 1e-5, 1e-5));
+  // The reward a PPO run on reward.pt is paid is g's, without h.
+  LearnedReward learned(exported);
+  const torch::Tensor executed = limits.clip(rollout.actions);
+  EXPECT_TRUE(torch::allclose(
+      learned.rewards(rollout, executed, config.ppo.gamma),
+      exported.discriminator->forward(
+          exported.normalizer.normalize(rollout.raw_observations),
+          rollout.prev_options, rollout.options, executed),
+      1e-5, 1e-5));
 }
 
 // A reward checkpoint of a random f over 4 options (or flat) and a
@@ -342,6 +387,35 @@ TEST(LearnedReward, AStateOnlyRunExportsARewardOfStatesAndOptions) {
   EXPECT_TRUE(reward.step_rewards(raw, prev, option, torch::zeros({rows, 3}))
                   .equal(reward.step_rewards(raw, prev, option,
                                              torch::ones({rows, 3}))));
+}
+
+// A shaped run trains h beside g, saves both in reward.pt and resumes.
+TEST(LearnedReward, AShapedRunSavesItsPotentialAndResumes) {
+  const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  TrainerConfig config = tiny_config("hairl");
+  config.iterations = 2;
+  config.discriminator.shaped = true;
+  const std::string dir = fresh_dir("shaped");
+  {
+    Trainer trainer(config, demos, HAIRL_MODEL_DIR, dir);
+    std::atomic<bool> stop{false};
+    run_training(trainer, stop, [](const TrainerProgress& p) {
+      if (p.iteration == 1) {
+        EXPECT_TRUE(std::isfinite(p.discriminator_loss));
+      }
+    });
+    const RewardCheckpoint reward = load_reward(trainer.files().reward);
+    EXPECT_TRUE(reward.discriminator->config().shaped);
+    EXPECT_TRUE(reward.discriminator->named_parameters().contains(
+        "potential.layers.0.weight"))
+        << "h is saved";
+  }
+  std::unique_ptr<Trainer> resumed = Trainer::resume(dir, HAIRL_MODEL_DIR);
+  EXPECT_TRUE(resumed->config().discriminator.shaped);
+  resumed->set_iterations(3);
+  std::atomic<bool> stop{false};
+  run_training(*resumed, stop, nullptr);
+  EXPECT_EQ(resumed->iteration(), 3);
 }
 
 }  // namespace

@@ -78,6 +78,38 @@ TEST(Discriminator, AStateOnlyOneIgnoresTheAction) {
   EXPECT_NE(g[0].item<float>(), g[1].item<float>());
 }
 
+// AIRL's shaping gamma h(S') - h(S): h(S') counts 0 where the episode
+// ended, and only a shaped discriminator has h (its exported g is forward).
+TEST(Discriminator, AShapedOneAddsADiscountedPotentialOfTheSuccessor) {
+  torch::manual_seed(0);
+  const double gamma = 0.9;
+  const torch::Tensor s = torch::randn({4, 3});
+  const torch::Tensor next = torch::randn({4, 3});
+  const torch::Tensor open = torch::zeros({4}, torch::kBool);
+  const torch::Tensor ended = torch::ones({4}, torch::kBool);
+  Discriminator plain(3, 2, 4, DiscriminatorConfig());
+  EXPECT_TRUE(plain->shaping(s, next, open, gamma).equal(torch::zeros({4})));
+  DiscriminatorConfig config;
+  config.shaped = true;
+  Discriminator shaped(3, 2, 4, config);
+  EXPECT_EQ(shaped->parameters().size(), plain->parameters().size() + 6);
+  // Ended: -h(S). S' = S, open: (gamma - 1) h(S).
+  const torch::Tensor minus_h = shaped->shaping(s, next, ended, gamma);
+  EXPECT_GT(minus_h.abs().min().item<float>(), 0);
+  EXPECT_TRUE(torch::allclose(shaped->shaping(s, s, open, gamma),
+                              (1 - gamma) * minus_h, 1e-5, 1e-6));
+  // S' elsewhere: gamma h(S') - h(S), h(S') read off another ended row.
+  const torch::Tensor minus_next_h = shaped->shaping(next, s, ended, gamma);
+  EXPECT_TRUE(torch::allclose(shaped->shaping(s, next, open, gamma),
+                              minus_h - gamma * minus_next_h, 1e-5, 1e-6));
+  // A mix: each row by its own flag.
+  const torch::Tensor mixed = torch::tensor({true, false, true, false});
+  EXPECT_TRUE(torch::allclose(
+      shaped->shaping(s, next, mixed, gamma),
+      torch::where(mixed, minus_h, minus_h - gamma * minus_next_h), 1e-5,
+      1e-6));
+}
+
 // The best-threshold accuracy against a sweep over every threshold, with
 // ties (scores from a few values), and its special cases.
 TEST(Discriminator, BestThresholdAccuracyMatchesASweepOverThresholds) {

@@ -87,6 +87,23 @@ TEST(Collector, RecordsTruncationValuesAndEpisodeStarts) {
   EXPECT_EQ(r.episode_lengths, (std::vector<int>{50, 50, 50}));
 }
 
+// Each step's successor, which AIRL's shaped f needs: the next row, and
+// after the last step S_T, the state the next rollout starts from (the
+// normaliser held still), in every slice.
+TEST(Collector, KeepsTheStateAfterTheLastStep) {
+  auto f = test::point_reach();
+  torch::manual_seed(0);
+  Policy policy = small_point_policy(2);
+  Collector collector(f.model, f.task, 3, 2, 1);
+  const Rollout first = collector.collect(*policy, 7, false, true);
+  const Rollout second = collector.collect(*policy, 7, false, true);
+  ASSERT_EQ(first.last_observations.sizes(), torch::IntArrayRef({3, 2}));
+  EXPECT_TRUE(
+      first.last_observations.equal(second.observations.slice(0, 0, 3)));
+  EXPECT_FALSE(first.last_observations.equal(
+      first.observations.slice(0, first.observations.size(0) - 3)));
+}
+
 // argmax_option_envs: those environments take the argmax option (their rows
 // marked not sampled), and PPO's high level learns from the other rows only,
 // so a rollout of nothing but argmax options leaves it as it was.
