@@ -2,7 +2,7 @@
 # hairl_train): H-AIRL and the paper's comparison set. Defaults follow the
 # H-AIRL reference implementation (LucasCJYSDL/HierAIRL) where it is sound;
 # each deviation says why.
-task: hopper              # hopper | walker2d | antpush | ant | patrol | hopper_heavy_torso (hopper, torso twice as heavy)
+task: hopper              # hopper | walker2d | antpush | ant | antgoal | patrol | hopper_heavy_torso (hopper, torso twice as heavy) | antgoal_disabled (antgoal, back legs disabled)
 # hairl        AIRL on (S, Z, Z', A) + directed information, SA policy
 # option_airl  AIRL on (S, Z, Z', A), no directed information
 # hgail        GAIL on (S, Z, Z', A) + directed information

@@ -1,6 +1,6 @@
 <launch>
   <!-- A trained policy driving the simulator: sim_node + policy_node. -->
-  <arg name="task" default="hopper" doc="task to simulate: hopper | walker2d | ant | antpush | antgoal | hopper_heavy_torso (no expert of its own: give a hopper checkpoint)"/>
+  <arg name="task" default="hopper" doc="task to simulate: hopper | walker2d | ant | antpush | antgoal | hopper_heavy_torso, antgoal_disabled (variants with no expert of their own: give a hopper or antgoal checkpoint)"/>
   <arg name="checkpoint" default="$(find hairl)/data/experts/$(arg task).pt" doc="policy checkpoint to deploy"/>
   <arg name="mode" default="lockstep" doc="lockstep (the simulator waits for each action) or realtime"/>
   <arg name="real_time_factor" default="1.0" doc="realtime mode: simulated seconds per wall second; 0 = as fast as possible"/>

@@ -3,7 +3,7 @@
        expert by default) + demo_recorder. Ends when `episodes` whole
        episodes are in the bag; Ctrl-C keeps every finished one. Any other
        controller publishing on `action` can replace the policy (policy:=false). -->
-  <arg name="task" default="hopper" doc="task to simulate: hopper | walker2d | ant | antpush | antgoal | hopper_heavy_torso (no expert of its own: give a hopper checkpoint)"/>
+  <arg name="task" default="hopper" doc="task to simulate: hopper | walker2d | ant | antpush | antgoal | hopper_heavy_torso, antgoal_disabled (variants with no expert of their own: give a hopper or antgoal checkpoint)"/>
   <arg name="bag" default="$(env HOME)/hairl_demos_$(arg task).bag" doc="bag to write (PATH.active while recording)"/>
   <arg name="episodes" default="10" doc="whole episodes to record; 0 records until stopped"/>
   <arg name="policy" default="true" doc="drive the robot with policy_node (false: bring your own controller)"/>

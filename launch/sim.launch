@@ -1,5 +1,5 @@
 <launch>
-  <arg name="task" default="hopper" doc="task to simulate: hopper | walker2d | ant | antpush | antgoal | hopper_heavy_torso"/>
+  <arg name="task" default="hopper" doc="task to simulate: hopper | walker2d | ant | antpush | antgoal | hopper_heavy_torso | antgoal_disabled"/>
   <arg name="mode" default="lockstep" doc="lockstep (one step per action) or realtime (own clock)"/>
   <arg name="real_time_factor" default="1.0" doc="realtime mode: simulated seconds per wall second; 0 = as fast as possible"/>
   <arg name="seed" default="0" doc="seed of the episodes' random starts"/>

@@ -5,7 +5,7 @@
        evaluation table with the paths of the checkpoint, the metrics CSV and
        the learning-curve PNG, and ends the launch. It also serves ~train,
        ~stop and ~evaluate, and publishes ~progress every iteration. -->
-  <arg name="task" default="hopper" doc="hopper | walker2d | antpush | ant | patrol | hopper_heavy_torso (hopper with a torso twice as heavy)"/>
+  <arg name="task" default="hopper" doc="hopper | walker2d | antpush | ant | patrol | hopper_heavy_torso (hopper with a torso twice as heavy) | antgoal | antgoal_disabled (antgoal with the back legs disabled)"/>
   <arg name="algo" default="hairl" doc="hairl | option_airl | hgail | option_gail | gail | airl | bc | hbc | ppo | option_ppo"/>
   <arg name="demos" default="$(find hairl)/data/demos/$(arg task).bag" doc="demonstration bags, separated by spaces (not used with a reward)"/>
   <arg name="reward" default="" doc="a run's learned reward (RUN/reward.pt) to train a fresh policy on, with algo ppo or option_ppo; no demos then"/>

@@ -55,6 +55,11 @@ void info(const std::string& path) {
         "without the policy's term)";
   }
   std::printf("  a step's reward: %s\n", form);
+  if (config.shaped) {
+    std::printf(
+        "  f is g of a shaped f = g + gamma h(S') - h(S): the potential h, "
+        "part of the training run's reward, is left out\n");
+  }
   std::string hidden;
   for (int h : config.hidden) {
     hidden += (hidden.empty() ? "" : ", ") + std::to_string(h);

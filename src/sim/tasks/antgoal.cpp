@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "maze_ant.h"
 #include "tasks.h"
@@ -33,8 +35,11 @@ const double* current_goal(const mjData& data) {
 
 class AntGoal : public Task {
  public:
-  std::string name() const override { return "antgoal"; }
-  std::string model_file() const override { return "antgoal.xml"; }
+  // A variant named `name` runs models/NAME.xml.
+  explicit AntGoal(std::string name = "antgoal") : name_(std::move(name)) {}
+  std::string name() const override { return name_; }
+  std::string base_task() const override { return "antgoal"; }
+  std::string model_file() const override { return name_ + ".xml"; }
   int frame_skip() const override { return 5; }
   int horizon() const override { return 500; }
 
@@ -92,6 +97,9 @@ class AntGoal : public Task {
     outcome.terminated = !maze_ant::upright(data, kMinHeight, kMaxHeight);
     return outcome;
   }
+
+ private:
+  std::string name_;
 };
 }  // namespace
 
@@ -135,6 +143,10 @@ void ant_goal_features(const double* qpos, const double* qvel,
 
 std::unique_ptr<Task> make_antgoal(const TaskOptions&) {
   return std::make_unique<AntGoal>();
+}
+
+std::unique_ptr<Task> make_antgoal_disabled(const TaskOptions&) {
+  return std::make_unique<AntGoal>("antgoal_disabled");
 }
 
 }  // namespace hairl

@@ -14,6 +14,7 @@ const std::map<std::string, Factory>& registry() {
   static const std::map<std::string, Factory> factories = {
       {"ant", make_ant},
       {"antgoal", make_antgoal},
+      {"antgoal_disabled", make_antgoal_disabled},
       {"antpush", make_antpush},
       {"hopper", make_hopper},
       {"hopper_heavy_torso", make_hopper_heavy_torso},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -199,6 +200,84 @@ TEST(Models, TheHeavyTorsoHopperDiffersOnlyInItsTorsosMass) {
   EXPECT_TRUE(same_base_task("walker2d", "walker2d"));
   EXPECT_FALSE(same_base_task("hopper", "walker2d"));
   EXPECT_THROW(same_base_task("hopper", "hoper"), std::invalid_argument);
+}
+
+// The rows (of `width` values) where two models' arrays differ.
+std::set<int> rows_that_differ(const mjtNum* a, const mjtNum* b, int rows,
+                               int width) {
+  std::set<int> differ;
+  for (int i = 0; i < rows * width; ++i) {
+    if (std::abs(a[i] - b[i]) > 1e-12) differ.insert(i / width);
+  }
+  return differ;
+}
+
+std::set<int> ids(const mjModel& model, mjtObj type,
+                  const std::vector<std::string>& names) {
+  std::set<int> out;
+  for (const std::string& name : names) {
+    const int id = mj_name2id(&model, type, name.c_str());
+    EXPECT_GE(id, 0) << name;
+    out.insert(id);
+  }
+  return out;
+}
+
+// AIRL's disabled ant on antgoal: the back legs' thighs and ankles half as
+// long, their feet moved in to match, their four motors' gear 1; every
+// other value as antgoal.xml's. A task of antgoal's base.
+TEST(Models, TheDisabledAntDiffersOnlyInItsBackLegs) {
+  const ModelPtr ant = load_model(test::model_path("antgoal.xml"));
+  const ModelPtr disabled =
+      load_model(test::model_path("antgoal_disabled.xml"));
+  const mjModel& a = *ant;
+  const mjModel& d = *disabled;
+  ASSERT_EQ(d.nq, a.nq);
+  ASSERT_EQ(d.nv, a.nv);
+  ASSERT_EQ(d.nu, a.nu);
+  ASSERT_EQ(d.nbody, a.nbody);
+  ASSERT_EQ(d.ngeom, a.ngeom);
+  ASSERT_EQ(d.njnt, a.njnt);
+  EXPECT_EQ(d.nuserdata, a.nuserdata);
+  EXPECT_EQ(d.opt.timestep, a.opt.timestep);
+  EXPECT_EQ(d.opt.integrator, a.opt.integrator);
+  const std::set<int> legs = ids(d, mjOBJ_GEOM,
+                                 {"back_leg_geom", "third_ankle_geom",
+                                  "rightback_leg_geom", "fourth_ankle_geom"});
+  EXPECT_EQ(rows_that_differ(d.geom_size, a.geom_size, a.ngeom, 3), legs);
+  EXPECT_EQ(rows_that_differ(d.geom_pos, a.geom_pos, a.ngeom, 3), legs);
+  for (int g : legs) {
+    EXPECT_NEAR(d.geom_size[3 * g + 1], a.geom_size[3 * g + 1] / 2, 1e-12);
+    EXPECT_EQ(d.geom_size[3 * g], a.geom_size[3 * g]);  // the radius
+  }
+  EXPECT_TRUE(rows_that_differ(d.geom_quat, a.geom_quat, a.ngeom, 4).empty());
+  EXPECT_TRUE(
+      rows_that_differ(d.geom_friction, a.geom_friction, a.ngeom, 3).empty());
+  EXPECT_TRUE(
+      rows_that_differ(d.geom_solimp, a.geom_solimp, a.ngeom, mjNIMP).empty());
+  const std::set<int> feet =
+      ids(d, mjOBJ_BODY, {"back_left_foot", "back_right_foot"});
+  EXPECT_EQ(rows_that_differ(d.body_pos, a.body_pos, a.nbody, 3), feet);
+  // Shorter capsules weigh less (inertia from the geoms).
+  std::set<int> lighter = ids(d, mjOBJ_BODY, {"aux_3", "aux_4"});
+  lighter.insert(feet.begin(), feet.end());
+  EXPECT_EQ(rows_that_differ(d.body_mass, a.body_mass, a.nbody, 1), lighter);
+  EXPECT_TRUE(rows_that_differ(d.jnt_range, a.jnt_range, a.njnt, 2).empty());
+  EXPECT_TRUE(rows_that_differ(d.dof_damping, a.dof_damping, a.nv, 1).empty());
+  const std::set<int> weak =
+      ids(d, mjOBJ_ACTUATOR,
+          {"hip_3_motor", "ankle_3_motor", "hip_4_motor", "ankle_4_motor"});
+  EXPECT_EQ(rows_that_differ(d.actuator_gear, a.actuator_gear, a.nu, 6), weak);
+  for (int u : weak) EXPECT_EQ(d.actuator_gear[6 * u], 1.0);
+  EXPECT_TRUE(
+      rows_that_differ(d.actuator_ctrlrange, a.actuator_ctrlrange, a.nu, 2)
+          .empty());
+  const std::unique_ptr<Task> task = make_task("antgoal_disabled");
+  EXPECT_EQ(task->model_file(), "antgoal_disabled.xml");
+  EXPECT_EQ(task->base_task(), "antgoal");
+  EXPECT_EQ(task->observation_size(d),
+            make_task("antgoal")->observation_size(a));
+  EXPECT_TRUE(same_base_task("antgoal", "antgoal_disabled"));
 }
 
 TEST(Models, JointVariablesCarryTheWholeQpos) {

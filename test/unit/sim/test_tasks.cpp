@@ -13,16 +13,17 @@ namespace {
 using test::Scene;
 
 TEST(Tasks, RegistryNamesKnownTasksAndRefusesOthers) {
-  EXPECT_EQ(task_names(), (std::vector<std::string>{
-                              "ant", "antgoal", "antpush", "hopper",
-                              "hopper_heavy_torso", "patrol", "walker2d"}));
+  EXPECT_EQ(task_names(),
+            (std::vector<std::string>{"ant", "antgoal", "antgoal_disabled",
+                                      "antpush", "hopper", "hopper_heavy_torso",
+                                      "patrol", "walker2d"}));
   try {
     make_task("cheetah");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(
-                  "expected one of: ant, antgoal, antpush, hopper, "
-                  "hopper_heavy_torso, patrol, walker2d"),
+                  "expected one of: ant, antgoal, antgoal_disabled, antpush, "
+                  "hopper, hopper_heavy_torso, patrol, walker2d"),
               std::string::npos)
         << e.what();
   }

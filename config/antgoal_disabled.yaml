@@ -1,0 +1,15 @@
+# sim_node parameters for the antgoal_disabled task (loaded into ~ by
+# launch/sim.launch): AntGoal with AIRL's disabled ant (the back legs half
+# as long, their motors' gear 1), changed dynamics for the rewards and
+# policies learned on antgoal.
+task: antgoal_disabled  # antgoal with the disabled ant (models/antgoal_disabled.xml)
+model: ""             # MJCF path; "" uses the package's models/antgoal_disabled.xml
+seed: 0               # fixes every episode's random start
+mode: lockstep        # lockstep: one step per action / ~step; realtime: own clock
+real_time_factor: 1.0 # realtime mode: simulated / wall seconds; 0 = unbounded
+publish_rate: 0.0     # joint_states and tf rate in Hz of simulated time; 0 = every step
+auto_reset: true      # start the next episode as soon as one ends
+resend_timeout: 0.5   # lockstep: repeat an unanswered observation after this many wall seconds; 0 = never
+publish_tf: true      # world -> every body
+world_frame: world
+frame_prefix: ""      # prepended to body frame names (several robots in one tf tree)
