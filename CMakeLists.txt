@@ -80,6 +80,7 @@ add_library(hairl_learning
   src/il/learned_reward.cpp
   src/il/progress.cpp
   src/il/run_summary.cpp
+  src/il/successors.cpp
   src/il/trainer.cpp
   src/il/trainer_config.cpp
   src/il/trainer_report.cpp
@@ -318,6 +319,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/io/test_reward_checkpoint.cpp
     test/unit/il/test_progress.cpp
     test/unit/il/test_learned_reward.cpp
+    test/unit/il/test_successors.cpp
     test/unit/il/test_estep.cpp
     test/unit/il/test_trainer_config.cpp
     test/unit/il/test_trainer.cpp

@@ -44,7 +44,8 @@ tool="${HAIRL_TRAIN:-$ws/devel/bin/hairl_train}"
 evaluate="$(dirname "$tool")/hairl_evaluate"
 export out csv tool evaluate repo
 
-# Per task: its changed variant, demos, demo steps and imitation budget.
+# Per task: its changed variant, demos, demo steps (antgoal's 5000: all of
+# its 4,745) and imitation budget.
 changed_of() { case $1 in hopper) echo hopper_heavy_torso ;; antgoal) echo antgoal_disabled ;; esac; }
 demos_of() { case $1 in hopper) echo "$repo/data/demos/hopper.bag" ;; antgoal) echo "$repo/bench/results/transfer_demos/antgoal.bag" ;; esac; }
 demo_steps_of() { case $1 in hopper) echo 1000 ;; antgoal) echo 5000 ;; esac; }
@@ -63,13 +64,14 @@ reward_run() {
     --iterations "$(iterations_of "$task")" > /dev/null || true
   echo "reward $name: $(result_value "$out/$name" final_mean 2>/dev/null || echo unfinished)"
 }
-# A run of step 2 or 3: NAME TASK METHOD REWARD_FROM SEED ARGS...
+# A run of step 2 or 3: NAME TASK METHOD REWARD_FROM SEED ARGS... Done once
+# its row is in the csv (a run that finished without one gets it now).
 use_run() {
   local name=$1 task=$2 method=$3 from=$4 seed=$5
   shift 5
-  [ -f "$out/$name/result.yaml" ] && { echo "skip $name (done)"; return; }
-  resumable_run "$out/$name" "$@" --task "$task" --seed "$seed" --threads 1 || return 0
+  grep -q "^$task,$method,$from,$seed," "$csv" && { echo "skip $name (done)"; return; }
   local d="$out/$name"
+  resumable_run "$d" "$@" --task "$task" --seed "$seed" --threads 1 || return 0
   echo "$task,$method,$from,$seed,$(result_value "$d" iterations),$(result_value "$d" env_steps),$(result_value "$d" seconds),$(result_value "$d" final_mean),$(result_value "$d" final_std),$(result_value "$d" final_min),$(result_value "$d" final_max),$(result_value "$d" best_eval_return)" >> "$csv"
   echo "done $name: $(result_value "$d" final_mean) +- $(result_value "$d" final_std)"
 }
@@ -90,6 +92,9 @@ policy_row() {
 export -f resumable_run result_value reward_run use_run policy_row
 
 tasks=${TASKS:-hopper antgoal}
+for task in $tasks; do
+  [ -n "$(changed_of "$task")" ] || { echo "TASKS: unknown task '$task'; expected hopper or antgoal" >&2; exit 2; }
+done
 sources=${SOURCES:-hairl hairl_shaped airl_shaped gail}
 seeds=${SEEDS:-0 1 2}
 jobs=()
@@ -110,7 +115,7 @@ for seed in $seeds; do
       algo=ppo
       [[ "$from" == hairl* ]] && algo=option_ppo
       for in_task in $changed $task; do
-        jobs+=("use_run ${in_task}_${algo}_from_${from}_s$seed $in_task $algo $from $seed $repo/config/reward_ppo.yaml --algo $algo --reward $d/reward.pt ${PPO_ITERATIONS:+--iterations $PPO_ITERATIONS}")
+        jobs+=("use_run ${in_task}_${algo}_from_${from}_s$seed $in_task $algo $from $seed $repo/config/reward_ppo.yaml --algo $algo --reward $d/reward.pt${PPO_ITERATIONS:+ --iterations $PPO_ITERATIONS}")
       done
     done
     jobs+=("use_run ${changed}_hairl_s$seed $changed hairl_on_original_demos none $seed $repo/config/hairl.yaml --algo hairl --demos $(demos_of "$task") --demo-steps $(demo_steps_of "$task") --iterations $(iterations_of "$task")")

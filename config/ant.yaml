@@ -1,5 +1,5 @@
 # sim_node parameters for the ant task (loaded into ~ by launch/sim.launch).
-task: ant              # hopper | walker2d | ant
+task: ant              # hopper | walker2d | ant | antgoal | antpush | patrol | hopper_heavy_torso | antgoal_disabled
 model: ""             # MJCF path; "" uses the package's models/ant.xml
 contact_forces: false # append clip(cfrc_ext) to the observation (111 dims) and charge its cost
 seed: 0               # fixes every episode's random start

@@ -1,5 +1,5 @@
 # sim_node parameters for the antpush task (loaded into ~ by launch/sim.launch).
-task: antpush          # ant | antgoal | antpush | hopper | patrol | walker2d
+task: antpush          # hopper | walker2d | ant | antgoal | antpush | patrol | hopper_heavy_torso | antgoal_disabled
 model: ""             # MJCF path; "" uses the package's models/antpush.xml
 seed: 0               # fixes every episode's random start
 mode: lockstep        # lockstep: one step per action / ~step; realtime: own clock

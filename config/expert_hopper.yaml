@@ -1,5 +1,5 @@
 # PPO expert on Hopper's true reward (train_expert, launch/train_expert.launch).
-task: hopper              # hopper | walker2d | ant
+task: hopper              # hopper | walker2d | ant | antgoal | antpush | patrol | hopper_heavy_torso | antgoal_disabled
 seed: 0                   # fixes the whole run
 total_steps: 3000000      # environment steps
 eval_every: 10            # iterations between deterministic evaluations

@@ -211,7 +211,8 @@ discriminator:
   state_only: false
   # AIRL's shaped f = g + gamma h(S') - h(S) (h a potential of the state,
   # gamma ppo.gamma): h takes up the expert's value, so g can be a reward of
-  # the task rather than the expert's advantage; reward.pt keeps g alone.
+  # the task rather than the expert's advantage. The policy is paid the
+  # shaped f; reward.pt holds h too, but its reward is g alone. AIRL's only.
   shaped: false
 
 posterior:

@@ -1,5 +1,5 @@
 # sim_node parameters for the hopper task (loaded into ~ by launch/sim.launch).
-task: hopper              # hopper | walker2d | ant
+task: hopper              # hopper | walker2d | ant | antgoal | antpush | patrol | hopper_heavy_torso | antgoal_disabled
 model: ""             # MJCF path; "" uses the package's models/hopper.xml
 seed: 0               # fixes every episode's random start
 mode: lockstep        # lockstep: one step per action / ~step; realtime: own clock

@@ -1,5 +1,5 @@
 # sim_node parameters for the walker2d task (loaded into ~ by launch/sim.launch).
-task: walker2d              # hopper | walker2d | ant
+task: walker2d              # hopper | walker2d | ant | antgoal | antpush | patrol | hopper_heavy_torso | antgoal_disabled
 model: ""             # MJCF path; "" uses the package's models/walker2d.xml
 seed: 0               # fixes every episode's random start
 mode: lockstep        # lockstep: one step per action / ~step; realtime: own clock

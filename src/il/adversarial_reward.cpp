@@ -7,6 +7,7 @@
 
 #include "hairl/il/demo_batch.h"
 #include "hairl/il/learned_reward.h"
+#include "hairl/il/successors.h"
 #include "hairl/nn/optimizer_state.h"
 #include "hairl/rl/collector.h"
 #include "hairl/rl/segments.h"
@@ -19,26 +20,6 @@ torch::Tensor logit_of(const torch::Tensor& f, const torch::Tensor& term) {
   return term.defined() ? f - term : f;
 }
 
-// Each step's successor and where its episode ended, for the shaped f:
-// S_{t+1} is the next step's row or, after the last step, S_T.
-struct Successors {
-  torch::Tensor observations, ended;
-};
-Successors rollout_successors(const Rollout& rollout) {
-  return {torch::cat({rollout.observations.slice(0, rollout.envs),
-                      rollout.last_observations}),
-          rollout.terminated.logical_or(rollout.truncated)};
-}
-// A demo's rows are its episodes one after another: S_{t+1} is the next
-// row, and an episode's last row has none.
-Successors demo_successors(const torch::Tensor& normalized,
-                           const Segments& episodes) {
-  torch::Tensor ended = torch::zeros({normalized.size(0)}, torch::kBool);
-  for (int64_t e = 0; e < episodes.count(); ++e) {
-    ended[episodes.row(e, episodes.lengths[e] - 1)] = true;
-  }
-  return {normalized.roll(-1, 0), ended};
-}
 }  // namespace
 
 std::unique_ptr<AdversarialReward> AdversarialReward::make(
@@ -80,9 +61,14 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
                               at::Generator& generator, TrainerProgress& p) {
   const torch::Tensor demo_prev =
       previous_options(labels, demos.segments, policy_->initial_option());
+  // Successors only where f is shaped.
+  const bool shaped = config_.discriminator.shaped;
   const Successors demo_successor =
-      demo_successors(demo_normalized, demos.segments);
-  const Successors policy_successor = rollout_successors(rollout);
+      shaped ? demo_successors(demo_normalized, demos.segments,
+                               demos.episode_terminated)
+             : Successors{};
+  const Successors policy_successor =
+      shaped ? rollout_successors(rollout) : Successors{};
   // The discriminator sees the executed actions.
   const torch::Tensor policy_actions = limits_.clip(rollout.actions);
   const torch::Tensor& demo_actions = demos.actions;
@@ -102,7 +88,7 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
   const double policy_absorbing =
       rollout.terminated.sum().item<double>() / policy_rows;
   const double demo_absorbing =
-      static_cast<double>(demos.terminations) / demo_rows;
+      static_cast<double>(demos.terminations()) / demo_rows;
   // The shares of this update's samples, expert and policy, that D tells
   // apart, and f's own best-threshold accuracy (what f adds to log pi).
   struct Accuracy {
@@ -111,12 +97,10 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
   const auto accuracy = [&] {
     torch::NoGradGuard no_grad;
     const torch::Tensor expert_f =
-        f(demo_normalized, demo_successor.observations, demo_successor.ended,
-          demo_prev, labels, demo_actions);
+        f(demo_normalized, demo_successor, demo_prev, labels, demo_actions);
     const torch::Tensor policy_f =
-        f(rollout.observations, policy_successor.observations,
-          policy_successor.ended, rollout.prev_options, rollout.options,
-          policy_actions);
+        f(rollout.observations, policy_successor, rollout.prev_options,
+          rollout.options, policy_actions);
     const torch::Tensor expert_logit = logit_of(expert_f, demo_term);
     const torch::Tensor policy_logit = logit_of(policy_f, policy_term);
     return Accuracy{(expert_logit > 0).to(torch::kDouble).mean().item<double>(),
@@ -175,18 +159,14 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
         expert_obs.requires_grad_(true);
         if (penalise_actions) expert_act.requires_grad_(true);
       }
-      const torch::Tensor expert_f =
-          f(expert_obs, demo_successor.observations.index_select(0, ei),
-            demo_successor.ended.index_select(0, ei),
-            demo_prev.index_select(0, ei), labels.index_select(0, ei),
-            expert_act);
-      const torch::Tensor policy_f =
-          f(rollout.observations.index_select(0, pi),
-            policy_successor.observations.index_select(0, pi),
-            policy_successor.ended.index_select(0, pi),
-            rollout.prev_options.index_select(0, pi),
-            rollout.options.index_select(0, pi),
-            policy_actions.index_select(0, pi));
+      const torch::Tensor expert_f = f(expert_obs, demo_successor.select(ei),
+                                       demo_prev.index_select(0, ei),
+                                       labels.index_select(0, ei), expert_act);
+      const torch::Tensor policy_f = f(rollout.observations.index_select(0, pi),
+                                       policy_successor.select(pi),
+                                       rollout.prev_options.index_select(0, pi),
+                                       rollout.options.index_select(0, pi),
+                                       policy_actions.index_select(0, pi));
       const torch::Tensor expert_logit =
           logit_of(expert_f, rows_of(demo_term, ei));
       const torch::Tensor policy_logit =
@@ -194,9 +174,9 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
       torch::Tensor loss =
           -log_d(expert_logit).mean() - log_one_minus_d(policy_logit).mean();
       if (config_.absorbing) {
-        const torch::Tensor f = discriminator_->absorbing();
-        loss = loss - demo_absorbing * log_d(f) -
-               policy_absorbing * log_one_minus_d(f);
+        const torch::Tensor absorbing_f = discriminator_->absorbing();
+        loss = loss - demo_absorbing * log_d(absorbing_f) -
+               policy_absorbing * log_one_minus_d(absorbing_f);
       }
       if (penalise) {
         // Zero-centred penalty on the expert samples' input gradient.
@@ -227,10 +207,11 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
 torch::Tensor AdversarialReward::rewards(const Rollout& rollout) {
   torch::NoGradGuard no_grad;
   const torch::Tensor executed = limits_.clip(rollout.actions);
-  const Successors next = rollout_successors(rollout);
+  const Successors next =
+      config_.discriminator.shaped ? rollout_successors(rollout) : Successors{};
   const torch::Tensor rollout_f =
-      f(rollout.observations, next.observations, next.ended,
-        rollout.prev_options, rollout.options, executed);
+      f(rollout.observations, next, rollout.prev_options, rollout.options,
+        executed);
   // f alone (airl_reward f) leaves out the policy's term.
   torch::Tensor rewards = reward_of(
       rewards_logit()
@@ -244,15 +225,14 @@ torch::Tensor AdversarialReward::rewards(const Rollout& rollout) {
 }
 
 torch::Tensor AdversarialReward::f(const torch::Tensor& normalized,
-                                   const torch::Tensor& next_normalized,
-                                   const torch::Tensor& ended,
+                                   const Successors& next,
                                    const torch::Tensor& prev_option,
                                    const torch::Tensor& option,
                                    const torch::Tensor& action) {
   const torch::Tensor g =
       discriminator_->forward(normalized, prev_option, option, action);
   if (!config_.discriminator.shaped) return g;
-  return g + discriminator_->shaping(normalized, next_normalized, ended,
+  return g + discriminator_->shaping(normalized, next.observations, next.ended,
                                      config_.ppo.gamma);
 }
 

@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
 
@@ -85,7 +86,7 @@ DemoBatch select_demos(const Demonstrations& demos, uint64_t max_steps,
     }
     has_rewards &= e->rewards.size() == length;
     total_return += e->total_reward();
-    batch.terminations += e->terminated;
+    batch.episode_terminated.push_back(e->terminated);
     row += length;
   }
   if (annotated) (check_labels ? batch.true_labels : batch.labels) = labels;
@@ -109,18 +110,18 @@ void DemoBatch::save(torch::serialize::OutputArchive& archive) const {
   archive.write("demo_true_labels", or_empty(true_labels));
   archive.write("demo_starts", torch::tensor(segments.starts));
   archive.write("demo_lengths", torch::tensor(segments.lengths));
-  archive.write("demo_terminations", torch::tensor(terminations));
+  archive.write("demo_terminated",
+                torch::tensor(std::vector<uint8_t>(episode_terminated.begin(),
+                                                   episode_terminated.end())));
 }
 
 void DemoBatch::load(torch::serialize::InputArchive& archive) {
-  torch::Tensor read_labels, starts, lengths, read_terminations;
+  torch::Tensor read_labels, starts, lengths;
   archive.read("demo_observations", observations);
   archive.read("demo_actions", actions);
   archive.read("demo_labels", read_labels);
   archive.read("demo_starts", starts);
   archive.read("demo_lengths", lengths);
-  archive.read("demo_terminations", read_terminations);
-  terminations = read_terminations.item<int64_t>();
   if (read_labels.numel() > 0) labels = read_labels;
   torch::Tensor read_true_labels;
   if (archive.try_read("demo_true_labels", read_true_labels) &&
@@ -132,6 +133,31 @@ void DemoBatch::load(torch::serialize::InputArchive& archive) {
     segments.starts.push_back(starts[i].item<int64_t>());
     segments.lengths.push_back(lengths[i].item<int64_t>());
   }
+  episode_terminated.clear();
+  torch::Tensor terminated;
+  if (archive.try_read("demo_terminated", terminated)) {
+    for (int64_t i = 0; i < terminated.numel(); ++i) {
+      episode_terminated.push_back(terminated[i].item<uint8_t>() != 0);
+    }
+    return;
+  }
+  // A state saved before the flags: its count, which tells which only when
+  // none or all of the episodes terminated.
+  torch::Tensor count;
+  archive.read("demo_terminations", count);
+  const int64_t terminations = count.item<int64_t>();
+  if (terminations != 0 && terminations != starts.numel()) {
+    throw std::runtime_error(
+        "the state's demos say " + std::to_string(terminations) + " of " +
+        std::to_string(starts.numel()) +
+        " episodes terminated but not which (a state saved before the "
+        "per-episode flags); start the run afresh");
+  }
+  episode_terminated.assign(starts.numel(), terminations != 0);
+}
+
+int64_t DemoBatch::terminations() const {
+  return std::count(episode_terminated.begin(), episode_terminated.end(), true);
 }
 
 }  // namespace hairl

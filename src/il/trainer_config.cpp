@@ -95,6 +95,11 @@ void TrainerConfig::validate() const {
   require(a.imitation == Imitation::kNone || reward.empty(),
           "reward '" + reward + "' is for algo ppo or option_ppo; " + algo +
               " learns its own reward from demos: leave reward empty");
+  // The shaped f is AIRL's: D = exp f / (exp f + pi) makes h take up the
+  // expert's value; GAIL's logit has no such meaning.
+  require(!discriminator.shaped || a.imitation == Imitation::kAirl,
+          "discriminator.shaped is AIRL's shaped f; " + algo +
+              " has no AIRL discriminator: leave it false");
   require(airl_temperature > 0, "airl_temperature must be positive");
   require(airl_option_temperature >= 0, "airl_option_temperature must be >= 0");
   require(argmax_option_envs >= 0 && argmax_option_envs < ppo.envs,

@@ -52,7 +52,9 @@ torch::Tensor DiscriminatorImpl::shaping(const torch::Tensor& normalized,
                                          const torch::Tensor& next_normalized,
                                          const torch::Tensor& ended,
                                          double gamma) {
-  if (!config_.shaped) return torch::zeros({normalized.size(0)});
+  if (!config_.shaped) {
+    throw std::logic_error("shaping: the discriminator has no potential");
+  }
   const torch::Tensor h = potential_->forward(normalized).squeeze(-1);
   const torch::Tensor next_h =
       potential_->forward(next_normalized).squeeze(-1).masked_fill(ended, 0);

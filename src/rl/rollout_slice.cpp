@@ -133,6 +133,8 @@ SliceRollout RolloutSlice::collect(PolicyImpl& policy, int steps,
   const size_t rows = static_cast<size_t>(steps) * envs;
   std::vector<float> rewards(rows), truncation_value(rows, 0.0f);
   std::vector<uint8_t> terminated(rows, 0), truncated(rows, 0);
+  r.truncation_observations =
+      torch::zeros({static_cast<int64_t>(rows), batch_.observation_size()});
   RowMatrix env_actions(envs, batch_.action_size());
 
   for (int t = 0; t < steps; ++t) {
@@ -185,6 +187,7 @@ SliceRollout RolloutSlice::collect(PolicyImpl& policy, int steps,
       const torch::Tensor index = torch::tensor(truncated_rows, torch::kLong);
       const torch::Tensor final_obs = policy.normalize(
           to_tensor(step.final_observations).index_select(0, index));
+      r.truncation_observations.index_copy_(0, index + t * envs, final_obs);
       const torch::Tensor values =
           high_level_value(policy, final_obs, a.option.index_select(0, index));
       for (size_t i = 0; i < truncated_rows.size(); ++i) {

@@ -57,8 +57,8 @@ void info(const std::string& path) {
   std::printf("  a step's reward: %s\n", form);
   if (config.shaped) {
     std::printf(
-        "  f is g of a shaped f = g + gamma h(S') - h(S): the potential h, "
-        "part of the training run's reward, is left out\n");
+        "  f here is g, of the run's shaped f = g + gamma h(S') - h(S): the "
+        "potential h, saved with it, is not scored\n");
   }
   std::string hidden;
   for (int h : config.hidden) {

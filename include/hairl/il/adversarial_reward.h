@@ -26,6 +26,7 @@ namespace hairl {
 
 class ControlLimits;
 struct DemoBatch;
+struct Successors;
 
 class AdversarialReward {
  public:
@@ -50,9 +51,10 @@ class AdversarialReward {
   double absorbing_reward() const;
 
   // The reward as learned so far, as a product of the run (reward.pt) of
-  // `algo` on `task` after `training_steps` steps: f (g when shaped, the
-  // potential left out), with the policy's observation normaliser, which f
-  // sees observations through.
+  // `algo` on `task` after `training_steps` steps: the discriminator (whose
+  // reward is f, or g alone when shaped: the potential is saved with it but
+  // not scored), with the policy's observation normaliser, which f sees
+  // observations through.
   RewardCheckpoint exported(const std::string& task, const std::string& algo,
                             uint64_t training_steps) const;
 
@@ -84,11 +86,10 @@ class AdversarialReward {
 
  private:
   // f of each row: g, plus gamma h(S') - h(S) when shaped (S' the row's
-  // successor, `ended` where it has none).
-  torch::Tensor f(const torch::Tensor& normalized,
-                  const torch::Tensor& next_normalized,
-                  const torch::Tensor& ended, const torch::Tensor& prev_option,
-                  const torch::Tensor& option, const torch::Tensor& action);
+  // successor in `next`, which only a shaped f reads).
+  torch::Tensor f(const torch::Tensor& normalized, const Successors& next,
+                  const torch::Tensor& prev_option, const torch::Tensor& option,
+                  const torch::Tensor& action);
 
   Discriminator discriminator_{nullptr};
   std::unique_ptr<torch::optim::Adam> optimizer_;

@@ -5,6 +5,7 @@
 #include <torch/types.h>
 
 #include <cstdint>
+#include <vector>
 
 #include "hairl/il/demonstrations.h"
 #include "hairl/rl/segments.h"
@@ -27,11 +28,13 @@ struct DemoBatch {
   // The demonstrator's option labels (N, long): `labels` to train on,
   // `true_labels` to score the E-step against; undefined when absent.
   torch::Tensor labels, true_labels;
-  Segments segments;         // one per episode
-  int64_t terminations = 0;  // episodes that ended by termination
+  Segments segments;  // one per episode
+  // Per episode: ended by termination (else the time limit cut it).
+  std::vector<bool> episode_terminated;
   double mean_return = NAN;  // NaN when the demos have no rewards
 
   int64_t steps() const { return observations.size(0); }
+  int64_t terminations() const;
   size_t episodes() const { return segments.lengths.size(); }
   void save(torch::serialize::OutputArchive& archive) const;
   void load(torch::serialize::InputArchive& archive);

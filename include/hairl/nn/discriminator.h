@@ -64,8 +64,8 @@ class DiscriminatorImpl : public torch::nn::Module {
   torch::Tensor absorbing() const { return absorbing_; }
 
   // What the shaped f adds to g: gamma h(S') - h(S), with h(S') taken as 0
-  // where the episode `ended` at the step (terminated or cut: a demo's
-  // last observation has no successor to score). 0 unless shaped.
+  // where the episode `ended` (terminated) at the step. Only a shaped
+  // discriminator has h (std::logic_error otherwise).
   torch::Tensor shaping(const torch::Tensor& normalized,
                         const torch::Tensor& next_normalized,
                         const torch::Tensor& ended, double gamma);

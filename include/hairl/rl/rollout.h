@@ -31,6 +31,9 @@ struct Rollout {
   torch::Tensor truncated;    // (T*B) bool: cut by the time limit
   // V(S_final, Z) where truncated (for the bootstrap), 0 elsewhere.
   torch::Tensor truncation_value;  // (T*B)
+  // S_final normalised as `observations` where truncated, 0 elsewhere: the
+  // successor of a step the time limit cut (the next row starts anew).
+  torch::Tensor truncation_observations;  // (T*B, D)
   // V(S_T, Z_{T-1}) after the last step, to bootstrap the unfinished tail.
   torch::Tensor last_value;  // (B)
   // S_T normalised as `observations`: with them, each step's successor.
@@ -65,6 +68,7 @@ inline const std::vector<RolloutTensor>& rollout_tensors() {
       {"terminated", &Rollout::terminated, true},
       {"truncated", &Rollout::truncated, true},
       {"truncation_value", &Rollout::truncation_value, true},
+      {"truncation_observations", &Rollout::truncation_observations, true},
       {"last_value", &Rollout::last_value, false},
       {"last_observations", &Rollout::last_observations, false}};
   return tensors;

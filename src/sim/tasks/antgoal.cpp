@@ -47,7 +47,8 @@ class AntGoal : public Task {
     if (model.nq != 15 || model.nv != 14 || model.nu != 8 ||
         model.jnt_type[0] != mjJNT_FREE || model.nuserdata < 1 + 2 * kGoals) {
       throw std::invalid_argument(
-          "antgoal needs the ant (a free joint first, nq = 15, nv = 14, "
+          name_ +
+          " needs the ant (a free joint first, nq = 15, nv = 14, "
           "nu = 8) and nuserdata >= " +
           std::to_string(1 + 2 * kGoals) + "; this model has nq = " +
           std::to_string(model.nq) + ", nv = " + std::to_string(model.nv) +

@@ -11,6 +11,7 @@
 #include "../../metrics_rows.h"
 #include "hairl/il/adversarial_reward.h"
 #include "hairl/il/learned_reward.h"
+#include "hairl/il/successors.h"
 #include "hairl/il/trainer.h"
 #include "hairl/rl/collector.h"
 #include "trainer_fixtures.h"
@@ -35,6 +36,7 @@ Rollout random_rollout(int rows, int observations, int actions, int options) {
   r.terminated = torch::zeros({rows}, torch::kBool);
   r.terminated[rows - 1] = true;
   r.truncated = torch::zeros({rows}, torch::kBool);
+  r.truncation_observations = torch::zeros({rows, observations});
   r.last_observations = torch::randn({1, observations});
   return r;
 }
@@ -77,8 +79,8 @@ TEST(LearnedReward, AirlsRewardFormsAndItsExportedF) {
 }
 
 // discriminator.shaped: the policy is paid the shaped f's logit,
-// g + gamma h(S') - h(S) - log pi, S' each step's successor (h(S') 0 where
-// the episode ended, S_T after the last step); the export is g alone.
+// g + gamma h(S') - h(S) - log pi, S' each step's successor
+// (test_successors.cpp); the export is g alone.
 TEST(LearnedReward, AShapedRewardPaysTheShapedFAndExportsG) {
   torch::manual_seed(0);
   const test::TaskFixture fixture = test::load_task("hopper");
@@ -90,8 +92,16 @@ TEST(LearnedReward, AShapedRewardPaysTheShapedFAndExportsG) {
   config.airl_option_temperature = 0.7;
   config.discriminator.shaped = true;
   const Policy policy = make_policy(11, 3, config.policy);
+  // Two environments, 6 steps each: one episode ends mid-rollout, one is
+  // cut by the time limit, and the last steps stay open.
   Rollout rollout = random_rollout(12, 11, 3, 4);
-  rollout.terminated[5] = true;  // an episode ends mid-rollout
+  rollout.steps = 6;
+  rollout.envs = 2;
+  rollout.terminated.zero_();
+  rollout.terminated[5] = true;
+  rollout.truncated[6] = true;
+  rollout.truncation_observations[6] = torch::randn({11});
+  rollout.last_observations = torch::randn({2, 11});
   const auto reward =
       AdversarialReward::make(Imitation::kAirl, config, policy, limits);
   RewardCheckpoint exported = reward->exported("hopper", "hairl", 7);
@@ -100,10 +110,9 @@ TEST(LearnedReward, AShapedRewardPaysTheShapedFAndExportsG) {
   const torch::Tensor g = exported.discriminator->forward(
       rollout.observations, rollout.prev_options, rollout.options,
       limits.clip(rollout.actions));
-  const torch::Tensor next =
-      torch::cat({rollout.observations.slice(0, 1), rollout.last_observations});
+  const Successors next = rollout_successors(rollout);
   const torch::Tensor shaping = exported.discriminator->shaping(
-      rollout.observations, next, rollout.terminated, config.ppo.gamma);
+      rollout.observations, next.observations, next.ended, config.ppo.gamma);
   EXPECT_GT(shaping.abs().min().item<float>(), 0);
   const torch::Tensor expected =
       g + shaping - (0.7 * rollout.log_prob_high + 0.3 * rollout.log_prob_low);
@@ -389,33 +398,26 @@ TEST(LearnedReward, AStateOnlyRunExportsARewardOfStatesAndOptions) {
                                              torch::ones({rows, 3}))));
 }
 
-// A shaped run trains h beside g, saves both in reward.pt and resumes.
-TEST(LearnedReward, AShapedRunSavesItsPotentialAndResumes) {
+// A shaped run trains h beside g and saves both in reward.pt, whose reward
+// scores g alone (its resume: Trainer.ResumesAKilledRunToTheSameResult).
+TEST(LearnedReward, AShapedRunSavesItsPotentialInTheReward) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
   TrainerConfig config = tiny_config("hairl");
   config.iterations = 2;
   config.discriminator.shaped = true;
   const std::string dir = fresh_dir("shaped");
-  {
-    Trainer trainer(config, demos, HAIRL_MODEL_DIR, dir);
-    std::atomic<bool> stop{false};
-    run_training(trainer, stop, [](const TrainerProgress& p) {
-      if (p.iteration == 1) {
-        EXPECT_TRUE(std::isfinite(p.discriminator_loss));
-      }
-    });
-    const RewardCheckpoint reward = load_reward(trainer.files().reward);
-    EXPECT_TRUE(reward.discriminator->config().shaped);
-    EXPECT_TRUE(reward.discriminator->named_parameters().contains(
-        "potential.layers.0.weight"))
-        << "h is saved";
-  }
-  std::unique_ptr<Trainer> resumed = Trainer::resume(dir, HAIRL_MODEL_DIR);
-  EXPECT_TRUE(resumed->config().discriminator.shaped);
-  resumed->set_iterations(3);
+  Trainer trainer(config, demos, HAIRL_MODEL_DIR, dir);
   std::atomic<bool> stop{false};
-  run_training(*resumed, stop, nullptr);
-  EXPECT_EQ(resumed->iteration(), 3);
+  run_training(trainer, stop, [](const TrainerProgress& p) {
+    if (p.iteration == 1) {
+      EXPECT_TRUE(std::isfinite(p.discriminator_loss));
+    }
+  });
+  const RewardCheckpoint reward = load_reward(trainer.files().reward);
+  EXPECT_TRUE(reward.discriminator->config().shaped);
+  EXPECT_TRUE(reward.discriminator->named_parameters().contains(
+      "potential.layers.0.weight"))
+      << "h is saved";
 }
 
 }  // namespace

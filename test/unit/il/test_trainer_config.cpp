@@ -92,6 +92,19 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   c.algo = "hairl";
   EXPECT_NE(refusal(c).find("learns its own reward from demos"),
             std::string::npos);
+  // The shaped f is AIRL's alone.
+  c = TrainerConfig();
+  c.discriminator.shaped = true;
+  for (const char* algo : {"hairl", "option_airl", "airl"}) {
+    c.algo = algo;
+    EXPECT_EQ(refusal(c), "") << algo;
+  }
+  for (const char* algo : {"gail", "hgail", "hbc", "ppo"}) {
+    c.algo = algo;
+    EXPECT_NE(refusal(c).find("discriminator.shaped is AIRL's shaped f"),
+              std::string::npos)
+        << algo;
+  }
   EXPECT_EQ(
       read_trainer_config(Config::from_string("airl_reward: f")).airl_reward,
       AirlRewardForm::kF);

@@ -23,41 +23,51 @@ namespace {
 
 using test::metrics_without_times;
 
+// A run stopped between checkpoints resumes to the same result, shaped f
+// (its potential h in the state) or not.
 TEST(Trainer, ResumesAKilledRunToTheSameResult) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
-  const TrainerConfig config = tiny_config("hairl");
-  const std::string whole = fresh_dir("whole"), killed = fresh_dir("killed");
-  std::atomic<bool> stop{false};
-  {
-    Trainer trainer(config, demos, HAIRL_MODEL_DIR, whole);
-    run_training(trainer, stop, nullptr);
-  }
-  {
-    // Iterations 1-3, then "killed": the checkpoint is from iteration 2
-    // and metrics.csv has a row for iteration 3 that the resume redoes.
-    Trainer trainer(config, demos, HAIRL_MODEL_DIR, killed);
-    for (int i = 0; i < 3; ++i) {
-      trainer.iterate();
-      // Draws from LibTorch's global generator beside a run (trainer_node's
-      // ~evaluate building a policy) change nothing in it.
-      torch::randn({16});
+  for (const bool shaped : {false, true}) {
+    SCOPED_TRACE(shaped ? "shaped" : "unshaped");
+    TrainerConfig config = tiny_config("hairl");
+    config.discriminator.shaped = shaped;
+    const std::string name = shaped ? "_shaped" : "";
+    const std::string whole = fresh_dir("whole" + name),
+                      killed = fresh_dir("killed" + name);
+    std::atomic<bool> stop{false};
+    {
+      Trainer trainer(config, demos, HAIRL_MODEL_DIR, whole);
+      run_training(trainer, stop, nullptr);
     }
-  }
-  std::unique_ptr<Trainer> resumed = Trainer::resume(killed, HAIRL_MODEL_DIR);
-  EXPECT_EQ(resumed->iteration(), 2);
-  run_training(*resumed, stop, nullptr);
-  EXPECT_TRUE(resumed->done());
+    {
+      // Iterations 1-3, then "killed": the checkpoint is from iteration 2
+      // and metrics.csv has a row for iteration 3 that the resume redoes.
+      Trainer trainer(config, demos, HAIRL_MODEL_DIR, killed);
+      for (int i = 0; i < 3; ++i) {
+        trainer.iterate();
+        // Draws from LibTorch's global generator beside a run
+        // (trainer_node's ~evaluate building a policy) change nothing in it.
+        torch::randn({16});
+      }
+    }
+    std::unique_ptr<Trainer> resumed = Trainer::resume(killed, HAIRL_MODEL_DIR);
+    EXPECT_EQ(resumed->iteration(), 2);
+    EXPECT_EQ(resumed->config().discriminator.shaped, shaped);
+    run_training(*resumed, stop, nullptr);
+    EXPECT_TRUE(resumed->done());
 
-  std::unique_ptr<Trainer> reference = Trainer::resume(whole, HAIRL_MODEL_DIR);
-  const auto a = reference->policy()->named_parameters();
-  const auto b = resumed->policy()->named_parameters();
-  for (const auto& item : a) {
-    EXPECT_TRUE(item.value().equal(*b.find(item.key()))) << item.key();
+    std::unique_ptr<Trainer> reference =
+        Trainer::resume(whole, HAIRL_MODEL_DIR);
+    const auto a = reference->policy()->named_parameters();
+    const auto b = resumed->policy()->named_parameters();
+    for (const auto& item : a) {
+      EXPECT_TRUE(item.value().equal(*b.find(item.key()))) << item.key();
+    }
+    EXPECT_EQ(metrics_without_times(whole), metrics_without_times(killed));
+    // A new run is refused where one exists.
+    EXPECT_THROW(Trainer(config, demos, HAIRL_MODEL_DIR, killed),
+                 std::invalid_argument);
   }
-  EXPECT_EQ(metrics_without_times(whole), metrics_without_times(killed));
-  // A new run is refused where one exists.
-  EXPECT_THROW(Trainer(config, demos, HAIRL_MODEL_DIR, killed),
-               std::invalid_argument);
 }
 
 // One seed, one run, whatever the thread count: the environments step in

@@ -88,7 +88,7 @@ TEST(Discriminator, AShapedOneAddsADiscountedPotentialOfTheSuccessor) {
   const torch::Tensor open = torch::zeros({4}, torch::kBool);
   const torch::Tensor ended = torch::ones({4}, torch::kBool);
   Discriminator plain(3, 2, 4, DiscriminatorConfig());
-  EXPECT_TRUE(plain->shaping(s, next, open, gamma).equal(torch::zeros({4})));
+  EXPECT_THROW(plain->shaping(s, next, open, gamma), std::logic_error);
   DiscriminatorConfig config;
   config.shaped = true;
   Discriminator shaped(3, 2, 4, config);

@@ -78,6 +78,10 @@ TEST(Collector, RecordsTruncationValuesAndEpisodeStarts) {
   for (int b = 0; b < 3; ++b) {
     EXPECT_TRUE(r.truncated[49 * 3 + b].item<bool>());
     EXPECT_NE(r.truncation_value[49 * 3 + b].item<double>(), 0.0);
+    // The cut episode's final state, its last step's successor: not the
+    // next row, which starts the next episode.
+    EXPECT_FALSE(r.truncation_observations[49 * 3 + b].equal(
+        r.observations[50 * 3 + b]));
     // Steps 0 and 50 start episodes: previous option is the dummy N = 2.
     EXPECT_EQ(r.prev_options[b].item<int64_t>(), 2);
     EXPECT_EQ(r.prev_options[50 * 3 + b].item<int64_t>(), 2);
@@ -85,6 +89,8 @@ TEST(Collector, RecordsTruncationValuesAndEpisodeStarts) {
               r.options[50 * 3 + b].item<int64_t>());
   }
   EXPECT_EQ(r.episode_lengths, (std::vector<int>{50, 50, 50}));
+  // Other rows keep no final state.
+  EXPECT_EQ(r.truncation_observations.ne(0).any(-1).sum().item<int64_t>(), 3);
 }
 
 // Each step's successor, which AIRL's shaped f needs: the next row, and

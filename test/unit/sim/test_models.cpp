@@ -2,7 +2,9 @@
 // compiled model and the same trajectories under MuJoCo 2.2.2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -239,8 +241,6 @@ TEST(Models, TheDisabledAntDiffersOnlyInItsBackLegs) {
   ASSERT_EQ(d.ngeom, a.ngeom);
   ASSERT_EQ(d.njnt, a.njnt);
   EXPECT_EQ(d.nuserdata, a.nuserdata);
-  EXPECT_EQ(d.opt.timestep, a.opt.timestep);
-  EXPECT_EQ(d.opt.integrator, a.opt.integrator);
   const std::set<int> legs = ids(d, mjOBJ_GEOM,
                                  {"back_leg_geom", "third_ankle_geom",
                                   "rightback_leg_geom", "fourth_ankle_geom"});
@@ -250,11 +250,6 @@ TEST(Models, TheDisabledAntDiffersOnlyInItsBackLegs) {
     EXPECT_NEAR(d.geom_size[3 * g + 1], a.geom_size[3 * g + 1] / 2, 1e-12);
     EXPECT_EQ(d.geom_size[3 * g], a.geom_size[3 * g]);  // the radius
   }
-  EXPECT_TRUE(rows_that_differ(d.geom_quat, a.geom_quat, a.ngeom, 4).empty());
-  EXPECT_TRUE(
-      rows_that_differ(d.geom_friction, a.geom_friction, a.ngeom, 3).empty());
-  EXPECT_TRUE(
-      rows_that_differ(d.geom_solimp, a.geom_solimp, a.ngeom, mjNIMP).empty());
   const std::set<int> feet =
       ids(d, mjOBJ_BODY, {"back_left_foot", "back_right_foot"});
   EXPECT_EQ(rows_that_differ(d.body_pos, a.body_pos, a.nbody, 3), feet);
@@ -262,16 +257,30 @@ TEST(Models, TheDisabledAntDiffersOnlyInItsBackLegs) {
   std::set<int> lighter = ids(d, mjOBJ_BODY, {"aux_3", "aux_4"});
   lighter.insert(feet.begin(), feet.end());
   EXPECT_EQ(rows_that_differ(d.body_mass, a.body_mass, a.nbody, 1), lighter);
-  EXPECT_TRUE(rows_that_differ(d.jnt_range, a.jnt_range, a.njnt, 2).empty());
-  EXPECT_TRUE(rows_that_differ(d.dof_damping, a.dof_damping, a.nv, 1).empty());
   const std::set<int> weak =
       ids(d, mjOBJ_ACTUATOR,
           {"hip_3_motor", "ankle_3_motor", "hip_4_motor", "ankle_4_motor"});
   EXPECT_EQ(rows_that_differ(d.actuator_gear, a.actuator_gear, a.nu, 6), weak);
   for (int u : weak) EXPECT_EQ(d.actuator_gear[6 * u], 1.0);
-  EXPECT_TRUE(
-      rows_that_differ(d.actuator_ctrlrange, a.actuator_ctrlrange, a.nu, 2)
-          .empty());
+  // Everything else is antgoal.xml's: with those rows put back (and the
+  // lighter bodies' inertia) it is the same model.
+  const std::unique_ptr<mjModel, void (*)(mjModel*)> restored(
+      mj_copyModel(nullptr, &d), mj_deleteModel);
+  const auto put_back = [](mjtNum* to, const mjtNum* from,
+                           const std::set<int>& rows, int width) {
+    for (int r : rows) {
+      std::copy(from + width * r, from + width * (r + 1), to + width * r);
+    }
+  };
+  put_back(restored->geom_size, a.geom_size, legs, 3);
+  put_back(restored->geom_pos, a.geom_pos, legs, 3);
+  put_back(restored->body_pos, a.body_pos, feet, 3);
+  put_back(restored->body_mass, a.body_mass, lighter, 1);
+  put_back(restored->body_inertia, a.body_inertia, lighter, 3);
+  put_back(restored->body_ipos, a.body_ipos, lighter, 3);
+  put_back(restored->body_iquat, a.body_iquat, lighter, 4);
+  put_back(restored->actuator_gear, a.actuator_gear, weak, 6);
+  expect_same_model(*restored, a);
   const std::unique_ptr<Task> task = make_task("antgoal_disabled");
   EXPECT_EQ(task->model_file(), "antgoal_disabled.xml");
   EXPECT_EQ(task->base_task(), "antgoal");
