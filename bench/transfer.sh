@@ -4,7 +4,7 @@
 #   hopper  -> hopper_heavy_torso (the torso twice as heavy; the shipped
 #              expert scores 442 there against 3,590), the shipped demos;
 #   antgoal -> antgoal_disabled (AIRL's disabled ant: the back legs half as
-#              long, their motors' gear 1; the antgoal expert scores 87 there
+#              long, their motors' gear 1; the antgoal expert scores 168 there
 #              against 672), 10 episodes of bench/results/experts/antgoal_s1
 #              recorded through record.launch into
 #              bench/results/transfer_demos/antgoal.bag.

@@ -25,6 +25,10 @@ constexpr double kControlCost = 0.05;  // AntPush's 5e-3 per 0.1 s step
 // over 20 evaluation episodes at 3 M steps) and ended a third of AntPush's
 // episodes by a jump or a fall; these leave it a margin there.
 constexpr double kMinHeight = 0.38, kMaxHeight = 0.9;
+// The disabled ant's torso walks 0.13 lower (the expert's median z 0.40
+// against 0.53; at 0.38 its first percentile, 0.387, ended episodes by
+// posture, not by a fall): AntPush's own bound.
+constexpr double kDisabledMinHeight = 0.3;
 constexpr double kGoalClip = 5.0;  // the observed offset's largest length
 constexpr double kTwoPi = 6.283185307179586;
 constexpr int kIndexSlot = 0;  // userdata: goal index, then the goals
@@ -35,8 +39,10 @@ const double* current_goal(const mjData& data) {
 
 class AntGoal : public Task {
  public:
-  // A variant named `name` runs models/NAME.xml.
-  explicit AntGoal(std::string name = "antgoal") : name_(std::move(name)) {}
+  // A variant named `name` runs models/NAME.xml, its torso upright above
+  // `min_height`.
+  explicit AntGoal(std::string name = "antgoal", double min_height = kMinHeight)
+      : name_(std::move(name)), min_height_(min_height) {}
   std::string name() const override { return name_; }
   std::string base_task() const override { return "antgoal"; }
   std::string model_file() const override { return name_ + ".xml"; }
@@ -95,12 +101,13 @@ class AntGoal : public Task {
     if (distance < kReachRadius && data.userdata[kIndexSlot] < kGoals - 1) {
       data.userdata[kIndexSlot] += 1;
     }
-    outcome.terminated = !maze_ant::upright(data, kMinHeight, kMaxHeight);
+    outcome.terminated = !maze_ant::upright(data, min_height_, kMaxHeight);
     return outcome;
   }
 
  private:
   std::string name_;
+  double min_height_;
 };
 }  // namespace
 
@@ -147,7 +154,7 @@ std::unique_ptr<Task> make_antgoal(const TaskOptions&) {
 }
 
 std::unique_ptr<Task> make_antgoal_disabled(const TaskOptions&) {
-  return std::make_unique<AntGoal>("antgoal_disabled");
+  return std::make_unique<AntGoal>("antgoal_disabled", kDisabledMinHeight);
 }
 
 }  // namespace hairl

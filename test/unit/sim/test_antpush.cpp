@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "../../command.h"
@@ -428,6 +430,30 @@ TEST(AntGoal, RewardsProgressToEachGoalInTurn) {
       f.task->outcome(*f.model, d, before, zero.data(), 0.1);
   EXPECT_NEAR(out.reward, (before - 0.5) / 0.1 + 0.5, 1e-9);
   EXPECT_EQ(d.userdata[0], 1);
+}
+
+// The torso's height bounds: (0.38, 0.9) for antgoal, (0.3, 0.9) for the
+// disabled ant, whose shorter back legs carry it lower.
+TEST(AntGoal, EndsWhenTheTorsoLeavesItsHeightBounds) {
+  for (const auto& [name, low] :
+       {std::pair<std::string, double>{"antgoal", 0.38},
+        std::pair<std::string, double>{"antgoal_disabled", 0.3}}) {
+    SCOPED_TRACE(name);
+    test::TaskFixture f = test::load_task(name);
+    Env env(f.model, f.task, 5);
+    env.reset();
+    mjData& d = const_cast<mjData&>(env.data());
+    const std::vector<double> zero(8, 0.0);
+    const auto ends_at = [&](double z) {
+      d.qpos[2] = z;
+      const double before = f.task->progress(*f.model, d);
+      return f.task->outcome(*f.model, d, before, zero.data(), 0.1).terminated;
+    };
+    EXPECT_FALSE(ends_at(low + 0.01));
+    EXPECT_TRUE(ends_at(low - 0.01));
+    EXPECT_FALSE(ends_at(0.89));
+    EXPECT_TRUE(ends_at(0.91));
+  }
 }
 
 }  // namespace
