@@ -152,16 +152,23 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
       const torch::Tensor ei = torch::cat(parts);
       torch::Tensor expert_obs = demo_normalized.index_select(0, ei);
       torch::Tensor expert_act = demo_actions.index_select(0, ei);
+      Successors expert_next = demo_successor.select(ei);
       const bool penalise = config_.gradient_penalty > 0;
-      // A state-only f has no gradient in the actions.
+      // The penalty is on every input of f: S, A unless state-only, and S'
+      // when shaped (else g and h could grow steep gradients in S that
+      // cancel, leaving g, the exported reward, sharp).
       const bool penalise_actions = !config_.discriminator.state_only;
+      std::vector<torch::Tensor> inputs;
       if (penalise) {
-        expert_obs.requires_grad_(true);
-        if (penalise_actions) expert_act.requires_grad_(true);
+        inputs.push_back(expert_obs.requires_grad_(true));
+        if (penalise_actions) inputs.push_back(expert_act.requires_grad_(true));
+        if (shaped) {
+          inputs.push_back(expert_next.observations.requires_grad_(true));
+        }
       }
-      const torch::Tensor expert_f = f(expert_obs, demo_successor.select(ei),
-                                       demo_prev.index_select(0, ei),
-                                       labels.index_select(0, ei), expert_act);
+      const torch::Tensor expert_f =
+          f(expert_obs, expert_next, demo_prev.index_select(0, ei),
+            labels.index_select(0, ei), expert_act);
       const torch::Tensor policy_f = f(rollout.observations.index_select(0, pi),
                                        policy_successor.select(pi),
                                        rollout.prev_options.index_select(0, pi),
@@ -180,12 +187,12 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
       }
       if (penalise) {
         // Zero-centred penalty on the expert samples' input gradient.
-        std::vector<torch::Tensor> inputs = {expert_obs};
-        if (penalise_actions) inputs.push_back(expert_act);
         const auto grads =
             torch::autograd::grad({expert_f.sum()}, inputs, {}, true, true);
         torch::Tensor squared = grads[0].pow(2).sum(-1);
-        if (penalise_actions) squared = squared + grads[1].pow(2).sum(-1);
+        for (size_t i = 1; i < grads.size(); ++i) {
+          squared = squared + grads[i].pow(2).sum(-1);
+        }
         loss = loss + config_.gradient_penalty * squared.mean();
       }
       optimizer_->zero_grad();
