@@ -131,7 +131,7 @@ discriminator_min_epochs: 0
 discriminator_minibatch: 256
 discriminator_lr: 1.0e-3  # Adam, reference 1e-3
 discriminator_weight_decay: 3.0e-5  # reference 3e-5
-gradient_penalty: 10.0    # zero-centred, on the expert samples' input gradient (reference 10)
+gradient_penalty: 10.0    # zero-centred, on the expert samples' input gradient: S, A, and S' when shaped (reference 10)
 posterior_epochs: 1       # passes over each rollout's episodes (the GRU is serial in time: each costs ~0.2 s)
 posterior_lr: 1.0e-3
 bc_epochs: 10             # behaviour cloning: passes over the demos per iteration
