@@ -28,8 +28,9 @@
 #   bash bench/transfer.sh
 #   TASKS=hopper SOURCES=hairl_shaped SEEDS=0 bash bench/transfer.sh
 #   SEEDS=0 ITERATIONS=500 PPO_ITERATIONS=300 bash bench/transfer.sh
-#     (a quicker look: ITERATIONS for the imitation runs, default 2,000 on
-#     hopper and 500 on antgoal; PPO_ITERATIONS for PPO's, default
+#     (a quicker look: ITERATIONS for the imitation runs, default
+#     config/hairl.yaml's, 2,000 on hopper and its antgoal section's 150 on
+#     antgoal and antgoal_disabled; PPO_ITERATIONS for PPO's, default
 #     config/reward_ppo.yaml's 750)
 #   HAIRL_TRAIN=/copy/hairl_train HAIRL_LIBS=/copy/lib bash bench/transfer.sh
 set -euo pipefail
@@ -44,24 +45,21 @@ tool="${HAIRL_TRAIN:-$ws/devel/bin/hairl_train}"
 evaluate="$(dirname "$tool")/hairl_evaluate"
 export out csv tool evaluate repo
 
-# Per task: its changed variant, demos, demo steps (antgoal's 5000: all of
-# its 4,745) and imitation budget.
+# Per task: its changed variant and demos (demo steps and imitation budget:
+# config/hairl.yaml's, with its task sections).
 changed_of() { case $1 in hopper) echo hopper_heavy_torso ;; antgoal) echo antgoal_disabled ;; esac; }
 demos_of() { case $1 in hopper) echo "$repo/data/demos/hopper.bag" ;; antgoal) echo "$repo/bench/results/transfer_demos/antgoal.bag" ;; esac; }
-demo_steps_of() { case $1 in hopper) echo 1000 ;; antgoal) echo 5000 ;; esac; }
-iterations_of() { echo "${ITERATIONS:-$(case $1 in hopper) echo 2000 ;; antgoal) echo 500 ;; esac)}"; }
 # Per reward source: its config and algo.
 config_of() { case $1 in *_shaped) echo hairl_shaped ;; *) echo hairl ;; esac; }
 algo_of() { echo "${1%_shaped}"; }
-export -f changed_of demos_of demo_steps_of iterations_of config_of algo_of
+export -f changed_of demos_of config_of algo_of
 
 # A learned reward's run: TASK SOURCE SEED.
 reward_run() {
   local task=$1 from=$2 seed=$3 name="$1_$2_s$3"
   resumable_run "$out/$name" "$repo/config/$(config_of "$from").yaml" --demos \
     "$(demos_of "$task")" --task "$task" --algo "$(algo_of "$from")" --seed "$seed" \
-    --demo-steps "$(demo_steps_of "$task")" --threads 1 \
-    --iterations "$(iterations_of "$task")" > /dev/null || true
+    --threads 1 ${ITERATIONS:+--iterations $ITERATIONS} > /dev/null || true
   echo "reward $name: $(result_value "$out/$name" final_mean 2>/dev/null || echo unfinished)"
 }
 # A run of step 2 or 3: NAME TASK METHOD REWARD_FROM SEED ARGS... Done once
@@ -118,7 +116,7 @@ for seed in $seeds; do
         jobs+=("use_run ${in_task}_${algo}_from_${from}_s$seed $in_task $algo $from $seed $repo/config/reward_ppo.yaml --algo $algo --reward $d/reward.pt${PPO_ITERATIONS:+ --iterations $PPO_ITERATIONS}")
       done
     done
-    jobs+=("use_run ${changed}_hairl_s$seed $changed hairl_on_original_demos none $seed $repo/config/hairl.yaml --algo hairl --demos $(demos_of "$task") --demo-steps $(demo_steps_of "$task") --iterations $(iterations_of "$task")")
+    jobs+=("use_run ${changed}_hairl_s$seed $changed hairl_on_original_demos none $seed $repo/config/hairl.yaml --algo hairl --demos $(demos_of "$task")${ITERATIONS:+ --iterations $ITERATIONS}")
   done
 done
 printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c '"$@"' _

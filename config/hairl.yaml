@@ -257,3 +257,19 @@ antpush:
   # Compute-limited budget (614,400 steps; the reference: 2,000 iterations,
   # 8.2 M); the learning rates anneal to 0 over it.
   iterations: 150
+# antgoal is AntPush's ant alone, walking to goals (bench/transfer.sh's ant
+# task), and antgoal_disabled its disabled variant: AntPush's imitation
+# settings above, since the same ant loses its warm start the same way
+# without them (shaped, state-only f, seed 0: evaluations 403-453 over
+# iterations 5-20, then 133-193; with them 440-578 over iterations 75-150,
+# final 508.2 against the demos' 576.3; bench/results/README.md, "The
+# learned reward as a product").
+antgoal: &ant_imitation
+  demo_steps: 5000        # all of the 10 demo episodes' 4,745 steps
+  airl_reward: logit
+  airl_temperature: 0.01
+  airl_option_temperature: 0
+  absorbing: true
+  argmax_option_envs: 4
+  iterations: 150         # compute-limited, as AntPush's
+antgoal_disabled: *ant_imitation

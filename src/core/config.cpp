@@ -32,7 +32,8 @@ Config Config::from_string(const std::string& text, const std::string& origin) {
   return config;
 }
 
-Config Config::from_file(const std::string& path) {
+namespace {
+YAML::Node load_map(const std::string& path) {
   YAML::Node node;
   try {
     node = YAML::LoadFile(path);
@@ -45,9 +46,62 @@ Config Config::from_file(const std::string& path) {
   if (!node.IsNull() && !node.IsMap()) {
     throw std::invalid_argument(path + " must be a YAML map of settings");
   }
+  return node;
+}
+
+// `over` on `base`: nested maps merge key by key, anything else replaces.
+// A key twice in `over` is refused here, since the merge would hide it from
+// check_keys.
+YAML::Node merged(const YAML::Node& base, const YAML::Node& over,
+                  const std::string& origin) {
+  YAML::Node result = base.IsMap() ? YAML::Clone(base) : YAML::Node();
+  std::vector<std::string> seen;
+  for (const auto& entry : over) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+      throw std::invalid_argument(origin + ": " + key +
+                                  " is set twice; expected it once");
+    }
+    seen.push_back(key);
+    const YAML::Node below = result[key];
+    result[key] = below.IsMap() && entry.second.IsMap()
+                      ? merged(below, entry.second, origin + ": " + key)
+                      : YAML::Clone(entry.second);
+  }
+  return result;
+}
+
+// A file's settings over those of its `base` file, if it names one.
+YAML::Node load_with_base(const std::string& path, int depth) {
+  constexpr int kMostBases = 8;
+  YAML::Node node = load_map(path);
+  if (!node.IsMap() || !node["base"].IsDefined()) return node;
+  const YAML::Node base = node["base"];
+  if (!base.IsScalar() || base.as<std::string>().empty()) {
+    throw std::invalid_argument(path + ": base must name a configuration file");
+  }
+  if (depth == kMostBases) {
+    throw std::invalid_argument(
+        path + ": base files nest deeper than " + std::to_string(kMostBases) +
+        " (does one name itself?); expected a short chain");
+  }
+  std::string base_path = base.as<std::string>();
+  if (base_path[0] != '/') {
+    const size_t slash = path.rfind('/');
+    if (slash != std::string::npos) {
+      base_path = path.substr(0, slash + 1) + base_path;
+    }
+  }
+  YAML::Node own = YAML::Clone(node);
+  own.remove("base");
+  return merged(load_with_base(base_path, depth + 1), own, path);
+}
+}  // namespace
+
+Config Config::from_file(const std::string& path) {
   Config config;
   auto impl = std::make_shared<Impl>();
-  impl->node = node;
+  impl->node = load_with_base(path, 0);
   impl->origin = path;
   config.impl_ = impl;
   return config;

@@ -74,7 +74,9 @@ E parse_enum(const std::string& text, const std::string& what) {
 class Config {
  public:
   Config();  // empty
-  // Throws std::invalid_argument naming the file and the YAML error.
+  // Throws std::invalid_argument naming the file and the YAML error. A file
+  // may start from another, `base: OTHER.yaml` (relative to its own folder):
+  // every setting of OTHER, sections merged key by key, under its own.
   static Config from_file(const std::string& path);
   static Config from_string(const std::string& text,
                             const std::string& origin = "configuration");

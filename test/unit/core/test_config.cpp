@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "hairl/core/config.h"
 #include "hairl/nn/policy.h"
 #include "hairl/rl/ppo.h"
@@ -59,6 +61,57 @@ TEST(Config, RefusesUnknownKeysWrongTypesAndBadValues) {
   EXPECT_NE(message_of([] {
               Config::from_file("/nonexistent.yaml");
             }).find("cannot read configuration file '/nonexistent.yaml'"),
+            std::string::npos);
+}
+
+// A file that names a base takes the base's settings, sections merged key
+// by key, under its own; a missing base, a cycle and a key set twice are
+// refused by name.
+TEST(Config, AFileStartsFromItsBase) {
+  const std::string dir = ::testing::TempDir();
+  const auto write = [&dir](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
+  };
+  write("base.yaml", "options: 3\nembedding: 12\nsub:\n  a: 1\n  b: 2\n");
+  const std::string over =
+      write("over.yaml", "base: base.yaml\nembedding: 7\nsub:\n  b: 5\n");
+  const Config config = Config::from_file(over);
+  EXPECT_EQ(config.origin(), over);
+  EXPECT_FALSE(config.has("base"));
+  int options = 0, embedding = 0, a = 0, b = 0;
+  config.read("options", options);
+  config.read("embedding", embedding);
+  config.section("sub").read("a", a);
+  config.section("sub").read("b", b);
+  EXPECT_EQ(options, 3);
+  EXPECT_EQ(embedding, 7);
+  EXPECT_EQ(a, 1);
+  EXPECT_EQ(b, 5);
+  // A chain: base of a base.
+  int chained = 0;
+  Config::from_file(write("chain.yaml", "base: over.yaml\n"))
+      .read("embedding", chained);
+  EXPECT_EQ(chained, 7);
+
+  EXPECT_NE(
+      message_of([&] {
+        Config::from_file(write("lost.yaml", "base: missing.yaml\n"));
+      }).find("cannot read configuration file '" + dir + "/missing.yaml'"),
+      std::string::npos);
+  EXPECT_NE(message_of([&] {
+              Config::from_file(write("self.yaml", "base: self.yaml\n"));
+            }).find("self.yaml: base files nest deeper than 8"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] {
+              Config::from_file(write("list.yaml", "base: [a, b]\n"));
+            }).find("base must name a configuration file"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] {
+              Config::from_file(write("twice.yaml",
+                                      "base: base.yaml\noptions: 1\n"
+                                      "options: 2\n"));
+            }).find("twice.yaml: options is set twice"),
             std::string::npos);
 }
 

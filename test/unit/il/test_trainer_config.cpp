@@ -168,6 +168,16 @@ TEST(TrainerConfig, ATaskSectionOverridesForThatTaskOnly) {
   const std::string shipped = HAIRL_MODEL_DIR "/../config/hairl.yaml";
   EXPECT_FALSE(read_trainer_config(Config::from_file(shipped), "walker2d")
                    .bc_pretrain_fits_std);
+  // config/hairl_shaped.yaml starts from hairl.yaml: its task sections too.
+  const TrainerConfig shaped = read_trainer_config(
+      Config::from_file(HAIRL_MODEL_DIR "/../config/hairl_shaped.yaml"),
+      "walker2d");
+  EXPECT_TRUE(shaped.discriminator.shaped);
+  EXPECT_FALSE(shaped.bc_pretrain_fits_std);
+  // The disabled ant takes antgoal's section (a YAML alias).
+  EXPECT_TRUE(
+      read_trainer_config(Config::from_file(shipped), "antgoal_disabled")
+          .absorbing);
   // Unknown keys in a section, and a section that would change the task,
   // are refused by name.
   const auto message = [](const std::string& yaml) {
