@@ -10,12 +10,14 @@
 #              bench/results/transfer_demos/antgoal.bag.
 #
 # 1. rewards, learned from the demos in the original task (reward.pt):
-#    hairl (config/hairl.yaml, Table I's settings), hairl_shaped and
-#    airl_shaped (config/hairl_shaped.yaml: AIRL's state-only g(S[, Z, Z'])
-#    shaped by a potential, the form AIRL transfers) and gail;
+#    hairl_shaped and airl_shaped (config/hairl_shaped.yaml: AIRL's
+#    state-only g(S[, Z, Z']) shaped by a potential, the form AIRL
+#    transfers) and gail; hairl (config/hairl.yaml, Table I's settings) when
+#    SOURCES names it;
 # 2. PPO from scratch on each learned reward (config/reward_ppo.yaml:
 #    option_ppo on H-AIRL's, ppo on AIRL's and GAIL's), in the changed task
-#    and, as a control of the reward itself, in the original one;
+#    and, with CONTROL=1, as a control of the reward itself, in the original
+#    one;
 # 3. direct imitation: H-AIRL on the original demos in the changed task;
 # 4. the policies of step 1, unchanged, in the changed task (20
 #    deterministic episodes of hairl_evaluate --task, the report's seeds).
@@ -27,6 +29,7 @@
 #
 #   bash bench/transfer.sh
 #   TASKS=hopper SOURCES=hairl_shaped SEEDS=0 bash bench/transfer.sh
+#   SEEDS=0 CONTROL=1 bash bench/transfer.sh
 #   SEEDS=0 ITERATIONS=500 PPO_ITERATIONS=300 bash bench/transfer.sh
 #     (a quicker look: ITERATIONS for the imitation runs, default
 #     config/hairl.yaml's, 2,000 on hopper and its antgoal section's 150 on
@@ -93,7 +96,7 @@ tasks=${TASKS:-hopper antgoal}
 for task in $tasks; do
   [ -n "$(changed_of "$task")" ] || { echo "TASKS: unknown task '$task'; expected hopper or antgoal" >&2; exit 2; }
 done
-sources=${SOURCES:-hairl hairl_shaped airl_shaped gail}
+sources=${SOURCES:-hairl_shaped airl_shaped gail}
 seeds=${SEEDS:-0 1 2}
 jobs=()
 for seed in $seeds; do
@@ -112,7 +115,7 @@ for seed in $seeds; do
       [ -f "$d/result.yaml" ] || continue  # not learned yet
       algo=ppo
       [[ "$from" == hairl* ]] && algo=option_ppo
-      for in_task in $changed $task; do
+      for in_task in $changed $([ "${CONTROL:-0}" = 1 ] && echo "$task"); do
         jobs+=("use_run ${in_task}_${algo}_from_${from}_s$seed $in_task $algo $from $seed $repo/config/reward_ppo.yaml --algo $algo --reward $d/reward.pt${PPO_ITERATIONS:+ --iterations $PPO_ITERATIONS}")
       done
     done
