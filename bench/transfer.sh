@@ -20,7 +20,11 @@
 #    one;
 # 3. direct imitation: H-AIRL on the original demos in the changed task;
 # 4. the policies of step 1, unchanged, in the changed task (20
-#    deterministic episodes of hairl_evaluate --task, the report's seeds).
+#    deterministic episodes of hairl_evaluate --task, the report's seeds);
+# 5. the true reward: PPO on the changed task's own reward with the task's
+#    expert settings (config/expert_TASK.yaml), as many env steps as a PPO
+#    run of step 2 (its final evaluation: 10 episodes), the line a
+#    transferred reward is measured against (AIRL's table has it too).
 #
 # Runs resume where they stopped (finished ones are skipped); PARALLEL runs
 # at once (default 2, one thread each). Each finished run of 2 and 3 appends
@@ -46,7 +50,9 @@ mkdir -p "$out"
 [ -f "$csv" ] || echo "task,method,reward_from,seed,iterations,env_steps,seconds,final_mean,final_std,final_min,final_max,best_eval_return" > "$csv"
 tool="${HAIRL_TRAIN:-$ws/devel/bin/hairl_train}"
 evaluate="$(dirname "$tool")/hairl_evaluate"
-export out csv tool evaluate repo
+train_expert="$(dirname "$tool")/train_expert"
+[ -x "$train_expert" ] || train_expert="$ws/devel/lib/hairl/train_expert"
+export out csv tool evaluate train_expert repo
 
 # Per task: its changed variant and demos (demo steps and imitation budget:
 # config/hairl.yaml's, with its task sections).
@@ -90,7 +96,24 @@ policy_row() {
   echo "$changed,policy_of_$from,$from,$seed,,,,$stats," >> "$csv"
   echo "policy of $(basename "$d") in $changed: $line"
 }
-export -f resumable_run result_value reward_run use_run policy_row
+# Step 5: PPO on the true reward of TASK's changed variant, SEED. A stopped
+# run goes on from its state.pt when run again.
+truth_run() {
+  local task=$1 seed=$2 changed name
+  changed=$(changed_of "$task")
+  name="${changed}_true_reward_s$seed"
+  grep -q "^$changed,ppo_true_reward,true,$seed," "$csv" && { echo "skip $name (done)"; return; }
+  local iterations
+  iterations=${PPO_ITERATIONS:-$(sed -n 's/^iterations: *\([0-9]*\).*/\1/p' "$repo/config/reward_ppo.yaml")}
+  printf 'base: %s\ntask: %s\n' "$repo/config/expert_$task.yaml" "$changed" > "$out/$name.yaml"
+  "$train_expert" "$out/$name.yaml" "$out/$name" --seed "$seed" --threads 1 \
+    --steps $((iterations * 4096)) >> "$out/$name.log" 2>&1 || { echo "$name stopped: $out/$name.log"; return 0; }
+  local -A r
+  while IFS=': ' read -r key value; do r[$key]=$value; done < "$out/$name/result.yaml"
+  echo "$changed,ppo_true_reward,true,$seed,,${r[env_steps]},${r[seconds]},${r[eval_mean]},${r[eval_std]},${r[eval_min]},${r[eval_max]}," >> "$csv"
+  echo "done $name: ${r[eval_mean]} +- ${r[eval_std]}"
+}
+export -f resumable_run result_value reward_run use_run policy_row truth_run
 
 tasks=${TASKS:-hopper antgoal}
 for task in $tasks; do
@@ -128,4 +151,8 @@ for seed in $seeds; do
   for task in $tasks; do
     for from in $sources; do policy_row "$task" "$from" "$seed"; done
   done
+done
+
+for seed in $seeds; do
+  for task in $tasks; do truth_run "$task" "$seed"; done
 done
