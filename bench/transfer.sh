@@ -23,13 +23,15 @@
 #    deterministic episodes of hairl_evaluate --task, the report's seeds);
 # 5. the true reward: PPO on the changed task's own reward with the task's
 #    expert settings (config/expert_TASK.yaml), as many env steps as a PPO
-#    run of step 2 (its final evaluation: 10 episodes), the line a
-#    transferred reward is measured against (AIRL's table has it too).
+#    run of step 2, the line a transferred reward is measured against
+#    (AIRL's table has it too).
 #
 # Runs resume where they stopped (finished ones are skipped); PARALLEL runs
-# at once (default 2, one thread each). Each finished run of 2 and 3 appends
-# a row to bench/results/transfer.csv (true return of its final policy, 20
-# deterministic episodes, in the task it trained in).
+# at once (default 2, one thread each). Every finished run or evaluation
+# appends a row to bench/results/transfer.csv: the true return of its final
+# policy over 20 deterministic episodes, in the task it trained in (steps 2,
+# 3 and 5; step 5's best_eval_return is its best checkpoint's, on 10 fresh
+# episodes) or in the changed task (step 4).
 #
 #   bash bench/transfer.sh
 #   TASKS=hopper SOURCES=hairl_shaped SEEDS=0 bash bench/transfer.sh
@@ -39,7 +41,8 @@
 #     config/hairl.yaml's, 2,000 on hopper and its antgoal section's 150 on
 #     antgoal and antgoal_disabled; PPO_ITERATIONS for PPO's, default
 #     config/reward_ppo.yaml's 750)
-#   HAIRL_TRAIN=/copy/hairl_train HAIRL_LIBS=/copy/lib bash bench/transfer.sh
+#   HAIRL_TRAIN=/copy/hairl_train HAIRL_TRAIN_EXPERT=/copy/train_expert \
+#     HAIRL_LIBS=/copy/lib bash bench/transfer.sh
 set -euo pipefail
 source "$(dirname "$0")/../scripts/env.sh"
 source "$(dirname "$0")/resumable_run.sh"
@@ -50,8 +53,7 @@ mkdir -p "$out"
 [ -f "$csv" ] || echo "task,method,reward_from,seed,iterations,env_steps,seconds,final_mean,final_std,final_min,final_max,best_eval_return" > "$csv"
 tool="${HAIRL_TRAIN:-$ws/devel/bin/hairl_train}"
 evaluate="$(dirname "$tool")/hairl_evaluate"
-train_expert="$(dirname "$tool")/train_expert"
-[ -x "$train_expert" ] || train_expert="$ws/devel/lib/hairl/train_expert"
+train_expert="${HAIRL_TRAIN_EXPERT:-$ws/devel/lib/hairl/train_expert}"
 export out csv tool evaluate train_expert repo
 
 # Per task: its changed variant and demos (demo steps and imitation budget:
@@ -88,13 +90,16 @@ policy_row() {
   changed=$(changed_of "$task")
   [ -f "$d/result.yaml" ] || return 0
   grep -q "^$changed,policy_of_$from,$from,$seed," "$csv" && return 0
-  local line
-  line=$("$evaluate" "$d/policy.pt" --episodes 20 --task "$changed" | tail -n 1)
-  # "20 deterministic episodes of P on T: M +- S (min A, max B)"
   local stats
-  stats=$(sed -E 's/.*: ([-0-9.]+) \+- ([-0-9.]+) \(min ([-0-9.]+), max ([-0-9.]+)\).*/\1,\2,\3,\4/' <<< "$line")
+  stats=$(evaluation_stats "$d/policy.pt" "$changed")
   echo "$changed,policy_of_$from,$from,$seed,,,,$stats," >> "$csv"
-  echo "policy of $(basename "$d") in $changed: $line"
+  echo "policy of $(basename "$d") in $changed: $stats (mean, std, min, max)"
+}
+# "mean,std,min,max" of POLICY's 20 deterministic episodes on TASK.
+evaluation_stats() {
+  # hairl_evaluate's last line: "20 deterministic episodes of P on T: M +- S (min A, max B)"
+  "$evaluate" "$1" --episodes 20 --task "$2" | tail -n 1 |
+    sed -E 's/.*: ([-0-9.]+) \+- ([-0-9.]+) \(min ([-0-9.]+), max ([-0-9.]+)\).*/\1,\2,\3,\4/'
 }
 # Step 5: PPO on the true reward of TASK's changed variant, SEED. A stopped
 # run goes on from its state.pt when run again.
@@ -105,15 +110,19 @@ truth_run() {
   grep -q "^$changed,ppo_true_reward,true,$seed," "$csv" && { echo "skip $name (done)"; return; }
   local iterations
   iterations=${PPO_ITERATIONS:-$(sed -n 's/^iterations: *\([0-9]*\).*/\1/p' "$repo/config/reward_ppo.yaml")}
-  printf 'base: %s\ntask: %s\n' "$repo/config/expert_$task.yaml" "$changed" > "$out/$name.yaml"
+  [[ $iterations =~ ^[1-9][0-9]*$ ]] || { echo "$name: PPO's iterations are '$iterations'; expected a positive integer (PPO_ITERATIONS or config/reward_ppo.yaml)" >&2; return 1; }
+  # Its config beside it: the expert's, with the changed task.
+  printf 'base: ../../../config/expert_%s.yaml\ntask: %s\n' "$task" "$changed" > "$out/$name.yaml"
   "$train_expert" "$out/$name.yaml" "$out/$name" --seed "$seed" --threads 1 \
     --steps $((iterations * 4096)) >> "$out/$name.log" 2>&1 || { echo "$name stopped: $out/$name.log"; return 0; }
   local -A r
   while IFS=': ' read -r key value; do r[$key]=$value; done < "$out/$name/result.yaml"
-  echo "$changed,ppo_true_reward,true,$seed,,${r[env_steps]},${r[seconds]},${r[eval_mean]},${r[eval_std]},${r[eval_min]},${r[eval_max]}," >> "$csv"
-  echo "done $name: ${r[eval_mean]} +- ${r[eval_std]}"
+  local stats
+  stats=$(evaluation_stats "$out/$name/last.pt" "$changed")
+  echo "$changed,ppo_true_reward,true,$seed,$iterations,${r[env_steps]},${r[seconds]},$stats,${r[eval_mean]}" >> "$csv"
+  echo "done $name: $stats (mean, std, min, max; its best checkpoint ${r[eval_mean]})"
 }
-export -f resumable_run result_value reward_run use_run policy_row truth_run
+export -f resumable_run result_value reward_run use_run policy_row evaluation_stats truth_run
 
 tasks=${TASKS:-hopper antgoal}
 for task in $tasks; do
@@ -153,6 +162,8 @@ for seed in $seeds; do
   done
 done
 
+jobs=()
 for seed in $seeds; do
-  for task in $tasks; do truth_run "$task" "$seed"; done
+  for task in $tasks; do jobs+=("truth_run $task $seed"); done
 done
+printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c '"$@"' _

@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "hairl/core/thread_pool.h"
@@ -51,7 +53,8 @@ YAML::Node load_map(const std::string& path) {
 
 // `over` on `base`: nested maps merge key by key, anything else replaces.
 // A key twice in `over` is refused here, since the merge would hide it from
-// check_keys.
+// check_keys. A replaced entry is removed first: assigning to it would
+// change every YAML alias of it too.
 YAML::Node merged(const YAML::Node& base, const YAML::Node& over,
                   const std::string& origin) {
   YAML::Node result = base.IsMap() ? YAML::Clone(base) : YAML::Node();
@@ -64,44 +67,64 @@ YAML::Node merged(const YAML::Node& base, const YAML::Node& over,
     }
     seen.push_back(key);
     const YAML::Node below = result[key];
-    result[key] = below.IsMap() && entry.second.IsMap()
-                      ? merged(below, entry.second, origin + ": " + key)
-                      : YAML::Clone(entry.second);
+    const YAML::Node value =
+        below.IsMap() && entry.second.IsMap()
+            ? merged(below, entry.second, origin + ": " + key)
+            : YAML::Clone(entry.second);
+    result.remove(key);
+    result[key] = value;
   }
   return result;
 }
 
-// A file's settings over those of its `base` file, if it names one.
-YAML::Node load_with_base(const std::string& path, int depth) {
-  constexpr int kMostBases = 8;
+// A file's settings over those of its `base` file, if it names one. `chain`
+// holds the files that named this one (canonical paths), to refuse a cycle.
+YAML::Node load_with_base(const std::string& path,
+                          std::vector<std::string> chain) {
   YAML::Node node = load_map(path);
-  if (!node.IsMap() || !node["base"].IsDefined()) return node;
+  if (!node.IsMap()) return node;
+  int bases = 0;
+  for (const auto& entry : node)
+    bases += entry.first.as<std::string>() == "base";
+  if (bases == 0) return node;
+  if (bases > 1) {
+    throw std::invalid_argument(path + ": base is set twice; expected it once");
+  }
   const YAML::Node base = node["base"];
   if (!base.IsScalar() || base.as<std::string>().empty()) {
     throw std::invalid_argument(path + ": base must name a configuration file");
   }
-  if (depth == kMostBases) {
-    throw std::invalid_argument(
-        path + ": base files nest deeper than " + std::to_string(kMostBases) +
-        " (does one name itself?); expected a short chain");
-  }
-  std::string base_path = base.as<std::string>();
-  if (base_path[0] != '/') {
+  const std::string name = base.as<std::string>();
+  std::string base_path = name;
+  if (name[0] != '/') {
     const size_t slash = path.rfind('/');
     if (slash != std::string::npos) {
-      base_path = path.substr(0, slash + 1) + base_path;
+      base_path = path.substr(0, slash + 1) + name;
     }
+  }
+  if (!std::ifstream(base_path)) {
+    throw std::invalid_argument(path + ": base '" + name + "' (" + base_path +
+                                ") cannot be read");
+  }
+  chain.push_back(std::filesystem::canonical(path).string());
+  const std::string canonical = std::filesystem::canonical(base_path).string();
+  if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
+    std::string cycle;
+    for (const auto& file : chain) cycle += file + " -> ";
+    throw std::invalid_argument(path + ": base '" + name + "' makes a cycle (" +
+                                cycle + canonical +
+                                "); expected a chain of distinct files");
   }
   YAML::Node own = YAML::Clone(node);
   own.remove("base");
-  return merged(load_with_base(base_path, depth + 1), own, path);
+  return merged(load_with_base(base_path, chain), own, path);
 }
 }  // namespace
 
 Config Config::from_file(const std::string& path) {
   Config config;
   auto impl = std::make_shared<Impl>();
-  impl->node = load_with_base(path, 0);
+  impl->node = load_with_base(path, {});
   impl->origin = path;
   config.impl_ = impl;
   return config;

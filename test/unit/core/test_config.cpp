@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "hairl/core/config.h"
@@ -68,40 +69,48 @@ TEST(Config, RefusesUnknownKeysWrongTypesAndBadValues) {
 // by key, under its own; a missing base, a cycle and a key set twice are
 // refused by name.
 TEST(Config, AFileStartsFromItsBase) {
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = ::testing::TempDir() + "/hairl_config_base";
+  std::filesystem::create_directories(dir);
   const auto write = [&dir](const std::string& name, const std::string& text) {
     std::ofstream(dir + "/" + name) << text;
     return dir + "/" + name;
   };
-  write("base.yaml", "options: 3\nembedding: 12\nsub:\n  a: 1\n  b: 2\n");
+  write("base.yaml",
+        "options: 3\nembedding: 12\nsub: &shared\n  a: 1\n  b: 2\n"
+        "twin: *shared\n");
   const std::string over =
       write("over.yaml", "base: base.yaml\nembedding: 7\nsub:\n  b: 5\n");
   const Config config = Config::from_file(over);
   EXPECT_EQ(config.origin(), over);
   EXPECT_FALSE(config.has("base"));
-  int options = 0, embedding = 0, a = 0, b = 0;
+  int options = 0, embedding = 0, a = 0, b = 0, twin_b = 0;
   config.read("options", options);
   config.read("embedding", embedding);
   config.section("sub").read("a", a);
   config.section("sub").read("b", b);
+  config.section("twin").read("b", twin_b);
   EXPECT_EQ(options, 3);
   EXPECT_EQ(embedding, 7);
   EXPECT_EQ(a, 1);
   EXPECT_EQ(b, 5);
+  EXPECT_EQ(twin_b, 2);  // an alias of the changed section keeps the base's
   // A chain: base of a base.
   int chained = 0;
   Config::from_file(write("chain.yaml", "base: over.yaml\n"))
       .read("embedding", chained);
   EXPECT_EQ(chained, 7);
 
-  EXPECT_NE(
-      message_of([&] {
-        Config::from_file(write("lost.yaml", "base: missing.yaml\n"));
-      }).find("cannot read configuration file '" + dir + "/missing.yaml'"),
-      std::string::npos);
   EXPECT_NE(message_of([&] {
-              Config::from_file(write("self.yaml", "base: self.yaml\n"));
-            }).find("self.yaml: base files nest deeper than 8"),
+              Config::from_file(write("lost.yaml", "base: missing.yaml\n"));
+            })
+                .find("lost.yaml: base 'missing.yaml' (" + dir +
+                      "/missing.yaml) cannot be read"),
+            std::string::npos);
+  write("ping.yaml", "base: pong.yaml\n");
+  write("pong.yaml", "base: ping.yaml\n");
+  EXPECT_NE(message_of([&] {
+              Config::from_file(dir + "/ping.yaml");
+            }).find("pong.yaml: base 'ping.yaml' makes a cycle"),
             std::string::npos);
   EXPECT_NE(message_of([&] {
               Config::from_file(write("list.yaml", "base: [a, b]\n"));
@@ -112,6 +121,11 @@ TEST(Config, AFileStartsFromItsBase) {
                                       "base: base.yaml\noptions: 1\n"
                                       "options: 2\n"));
             }).find("twice.yaml: options is set twice"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] {
+              Config::from_file(write("two_bases.yaml",
+                                      "base: base.yaml\nbase: over.yaml\n"));
+            }).find("two_bases.yaml: base is set twice"),
             std::string::npos);
 }
 
