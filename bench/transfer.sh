@@ -31,7 +31,8 @@
 # appends a row to bench/results/transfer.csv: the true return of its final
 # policy over 20 deterministic episodes, in the task it trained in (steps 2,
 # 3 and 5; step 5's best_eval_return is its best checkpoint's, on 10 fresh
-# episodes) or in the changed task (step 4).
+# episodes) or in the changed task (step 4); bench/transfer_summary.py
+# prints the table from it at the end.
 #
 #   bash bench/transfer.sh
 #   TASKS=hopper SOURCES=hairl_shaped SEEDS=0 bash bench/transfer.sh
@@ -167,3 +168,5 @@ for seed in $seeds; do
   for task in $tasks; do jobs+=("truth_run $task $seed"); done
 done
 printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c '"$@"' _
+
+python3 "$repo/bench/transfer_summary.py" "$csv"
