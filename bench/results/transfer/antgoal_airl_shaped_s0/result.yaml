@@ -1,0 +1,15 @@
+task: antgoal
+algo: airl
+seed: 0
+iterations: 150
+env_steps: 614400
+seconds: 515.7778233
+demo_steps: 4745
+demo_return: 576.2635531
+best_eval_return: 634.6083367
+final_episodes: 20
+final_mean: 332.1759464
+final_std: 117.3087826
+final_min: 211.3241199
+final_max: 630.1035593
+policy: /work/main/bench/results/transfer/antgoal_airl_shaped_s0/policy.pt

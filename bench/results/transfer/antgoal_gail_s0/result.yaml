@@ -1,0 +1,15 @@
+task: antgoal
+algo: gail
+seed: 0
+iterations: 150
+env_steps: 614400
+seconds: 592.53256
+demo_steps: 4745
+demo_return: 576.2635531
+best_eval_return: 560.6445341
+final_episodes: 20
+final_mean: 443.5438826
+final_std: 153.1037496
+final_min: 216.5301979
+final_max: 649.9851487
+policy: /work/main/bench/results/transfer/antgoal_gail_s0/policy.pt
