@@ -1,0 +1,15 @@
+task: antgoal_disabled
+algo: ppo
+seed: 0
+iterations: 300
+env_steps: 1228800
+seconds: 991.75486
+demo_steps: 0
+demo_return: nan
+best_eval_return: 245.1030013
+final_episodes: 20
+final_mean: 122.7721832
+final_std: 14.55387447
+final_min: 99.95573901
+final_max: 155.026517
+policy: /work/main/bench/results/transfer/antgoal_disabled_ppo_from_airl_shaped_s0/policy.pt
