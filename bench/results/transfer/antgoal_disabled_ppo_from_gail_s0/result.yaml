@@ -1,0 +1,15 @@
+task: antgoal_disabled
+algo: ppo
+seed: 0
+iterations: 300
+env_steps: 1228800
+seconds: 976.1070731
+demo_steps: 0
+demo_return: nan
+best_eval_return: 250.1539619
+final_episodes: 20
+final_mean: 65.94267198
+final_std: 16.92690381
+final_min: 7.997456454
+final_max: 93.97922747
+policy: /work/main/bench/results/transfer/antgoal_disabled_ppo_from_gail_s0/policy.pt

@@ -1,0 +1,15 @@
+task: hopper
+algo: airl
+seed: 0
+iterations: 500
+env_steps: 2048000
+seconds: 1420.407021
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3455.948672
+final_episodes: 20
+final_mean: 3439.437946
+final_std: 2.459657721
+final_min: 3434.409166
+final_max: 3443.742024
+policy: /work/main/bench/results/transfer/hopper_airl_shaped_s0/policy.pt
