@@ -1,0 +1,2 @@
+base: ../../../config/expert_antgoal.yaml
+task: antgoal_disabled
