@@ -1,0 +1,11 @@
+task: antgoal_disabled
+seed: 0
+env_steps: 1228800
+seconds: 620.4332504
+steps_per_second: 1980.551492
+checkpoint: /work/main/bench/results/transfer/antgoal_disabled_true_reward_s0/expert.pt
+eval_episodes: 10
+eval_mean: 509.8000876
+eval_std: 133.9632976
+eval_min: 270.5051139
+eval_max: 639.3472914
