@@ -116,13 +116,13 @@ truth_run() {
   printf 'base: ../../../config/expert_%s.yaml\ntask: %s\n' "$task" "$changed" > "$out/$name.yaml"
   "$train_expert" "$out/$name.yaml" "$out/$name" --seed "$seed" --threads 1 \
     --steps $((iterations * 4096)) >> "$out/$name.log" 2>&1 || { echo "$name stopped: $out/$name.log"; return 0; }
-  local -A r
-  while IFS=': ' read -r key value; do r[$key]=$value; done < "$out/$name/result.yaml"
-  local stats
-  stats=$(evaluation_stats "$out/$name/last.pt" "$changed")
-  echo "$changed,ppo_true_reward,true,$seed,$iterations,${r[env_steps]},${r[seconds]},$stats,${r[eval_mean]}" >> "$csv"
-  echo "done $name: $stats (mean, std, min, max; its best checkpoint ${r[eval_mean]})"
+  local d="$out/$name" stats
+  stats=$(evaluation_stats "$d/last.pt" "$changed")
+  echo "$changed,ppo_true_reward,true,$seed,$iterations,$(result_value "$d" env_steps),$(result_value "$d" seconds),$stats,$(result_value "$d" eval_mean)" >> "$csv"
+  echo "done $name: $stats (mean, std, min, max; its best checkpoint $(result_value "$d" eval_mean))"
 }
+# The job lines given, PARALLEL at once.
+run_jobs() { printf '%s\n' "$@" | xargs -P "${PARALLEL:-2}" -L 1 bash -c '"$@"' _; }
 export -f resumable_run result_value reward_run use_run policy_row evaluation_stats truth_run
 
 tasks=${TASKS:-hopper antgoal}
@@ -137,7 +137,7 @@ for seed in $seeds; do
     for from in $sources; do jobs+=("reward_run $task $from $seed"); done
   done
 done
-printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c '"$@"' _
+run_jobs "${jobs[@]}"
 
 jobs=()
 for seed in $seeds; do
@@ -155,7 +155,7 @@ for seed in $seeds; do
     jobs+=("use_run ${changed}_hairl_s$seed $changed hairl_on_original_demos none $seed $repo/config/hairl.yaml --algo hairl --demos $(demos_of "$task")${ITERATIONS:+ --iterations $ITERATIONS}")
   done
 done
-printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c '"$@"' _
+run_jobs "${jobs[@]}"
 
 for seed in $seeds; do
   for task in $tasks; do
@@ -167,6 +167,6 @@ jobs=()
 for seed in $seeds; do
   for task in $tasks; do jobs+=("truth_run $task $seed"); done
 done
-printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c '"$@"' _
+run_jobs "${jobs[@]}"
 
 python3 "$repo/bench/transfer_summary.py" "$csv"

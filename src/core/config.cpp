@@ -82,26 +82,15 @@ YAML::Node merged(const YAML::Node& base, const YAML::Node& over,
 YAML::Node load_with_base(const std::string& path,
                           std::vector<std::string> chain) {
   YAML::Node node = load_map(path);
-  if (!node.IsMap()) return node;
-  int bases = 0;
-  for (const auto& entry : node)
-    bases += entry.first.as<std::string>() == "base";
-  if (bases == 0) return node;
-  if (bases > 1) {
-    throw std::invalid_argument(path + ": base is set twice; expected it once");
-  }
+  if (!node.IsMap() || !node["base"].IsDefined()) return node;
   const YAML::Node base = node["base"];
   if (!base.IsScalar() || base.as<std::string>().empty()) {
     throw std::invalid_argument(path + ": base must name a configuration file");
   }
   const std::string name = base.as<std::string>();
-  std::string base_path = name;
-  if (name[0] != '/') {
-    const size_t slash = path.rfind('/');
-    if (slash != std::string::npos) {
-      base_path = path.substr(0, slash + 1) + name;
-    }
-  }
+  // operator/ keeps an absolute name as it is.
+  const std::string base_path =
+      (std::filesystem::path(path).parent_path() / name).string();
   if (!std::ifstream(base_path)) {
     throw std::invalid_argument(path + ": base '" + name + "' (" + base_path +
                                 ") cannot be read");
@@ -115,9 +104,10 @@ YAML::Node load_with_base(const std::string& path,
                                 cycle + canonical +
                                 "); expected a chain of distinct files");
   }
-  YAML::Node own = YAML::Clone(node);
-  own.remove("base");
-  return merged(load_with_base(base_path, chain), own, path);
+  // The merge refuses a second base key like any key set twice.
+  YAML::Node settings = merged(load_with_base(base_path, chain), node, path);
+  settings.remove("base");
+  return settings;
 }
 }  // namespace
 
