@@ -335,7 +335,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_viz hairl_viz)
   target_compile_definitions(test_viz PRIVATE ${test_definitions})
 
-  catkin_add_gtest(test_demos test/unit/ros/test_demo_bag.cpp test/unit/main.cpp)
+  catkin_add_gtest(test_demos test/unit/ros/test_demo_bag.cpp
+  test/unit/ros/test_demo_recording.cpp test/unit/ros/test_bag_poses.cpp
+  test/unit/main.cpp)
   target_include_directories(test_demos PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_demos hairl_ros)
   target_compile_definitions(test_demos PRIVATE ${test_definitions}
