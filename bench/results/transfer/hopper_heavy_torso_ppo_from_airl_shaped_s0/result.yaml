@@ -1,0 +1,15 @@
+task: hopper_heavy_torso
+algo: ppo
+seed: 0
+iterations: 300
+env_steps: 1228800
+seconds: 313.4104745
+demo_steps: 0
+demo_return: nan
+best_eval_return: 1026.064182
+final_episodes: 20
+final_mean: 1020.638077
+final_std: 21.16018789
+final_min: 928.449665
+final_max: 1026.639508
+policy: /work/main/bench/results/transfer/hopper_heavy_torso_ppo_from_airl_shaped_s0/policy.pt

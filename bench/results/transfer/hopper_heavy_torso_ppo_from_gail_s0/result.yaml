@@ -1,0 +1,15 @@
+task: hopper_heavy_torso
+algo: ppo
+seed: 0
+iterations: 300
+env_steps: 1228800
+seconds: 411.832052
+demo_steps: 0
+demo_return: nan
+best_eval_return: 1003.385671
+final_episodes: 20
+final_mean: 988.1374774
+final_std: 0.6204518523
+final_min: 986.9981261
+final_max: 989.3418246
+policy: /work/main/bench/results/transfer/hopper_heavy_torso_ppo_from_gail_s0/policy.pt
