@@ -1,0 +1,11 @@
+task: hopper_heavy_torso
+seed: 0
+env_steps: 1228800
+seconds: 396.2423001
+steps_per_second: 3101.132816
+checkpoint: /work/main/bench/results/transfer/hopper_heavy_torso_true_reward_s0/expert.pt
+eval_episodes: 10
+eval_mean: 1245.62842
+eval_std: 21.28275924
+eval_min: 1190.766523
+eval_max: 1260.969303
