@@ -12,8 +12,9 @@
 # 1. rewards, learned from the demos in the original task (reward.pt):
 #    hairl_shaped and airl_shaped (config/hairl_shaped.yaml: AIRL's
 #    state-only g(S[, Z, Z']) shaped by a potential, the form AIRL
-#    transfers) and gail; hairl (config/hairl.yaml, Table I's settings) when
-#    SOURCES names it;
+#    transfers) and gail (config/reward_source.yaml, which hairl_shaped.yaml
+#    starts from: on Hopper without the warm start); hairl
+#    (config/hairl.yaml, Table I's settings) when SOURCES names it;
 # 2. PPO from scratch on each learned reward (config/reward_ppo.yaml:
 #    option_ppo on H-AIRL's, ppo on AIRL's and GAIL's), in the changed task
 #    and, with CONTROL=1, as a control of the reward itself, in the original
@@ -62,7 +63,7 @@ export out csv tool evaluate train_expert repo
 changed_of() { case $1 in hopper) echo hopper_heavy_torso ;; antgoal) echo antgoal_disabled ;; esac; }
 demos_of() { case $1 in hopper) echo "$repo/data/demos/hopper.bag" ;; antgoal) echo "$repo/bench/results/transfer_demos/antgoal.bag" ;; esac; }
 # Per reward source: its config and algo.
-config_of() { case $1 in *_shaped) echo hairl_shaped ;; *) echo hairl ;; esac; }
+config_of() { case $1 in *_shaped) echo hairl_shaped ;; hairl) echo hairl ;; *) echo reward_source ;; esac; }
 algo_of() { echo "${1%_shaped}"; }
 export -f changed_of demos_of config_of algo_of
 

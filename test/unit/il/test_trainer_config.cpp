@@ -168,12 +168,23 @@ TEST(TrainerConfig, ATaskSectionOverridesForThatTaskOnly) {
   const std::string shipped = HAIRL_MODEL_DIR "/../config/hairl.yaml";
   EXPECT_FALSE(read_trainer_config(Config::from_file(shipped), "walker2d")
                    .bc_pretrain_fits_std);
-  // config/hairl_shaped.yaml starts from hairl.yaml: its task sections too.
-  const TrainerConfig shaped = read_trainer_config(
-      Config::from_file(HAIRL_MODEL_DIR "/../config/hairl_shaped.yaml"),
-      "walker2d");
+  // config/hairl_shaped.yaml starts from reward_source.yaml, which starts
+  // from hairl.yaml: every file's task sections apply.
+  const std::string shaped_file =
+      HAIRL_MODEL_DIR "/../config/hairl_shaped.yaml";
+  const TrainerConfig shaped =
+      read_trainer_config(Config::from_file(shaped_file), "walker2d");
   EXPECT_TRUE(shaped.discriminator.shaped);
   EXPECT_FALSE(shaped.bc_pretrain_fits_std);
+  const int warm_start_epochs =
+      read_trainer_config(Config::from_file(shipped), "hopper")
+          .bc_pretrain_epochs;
+  EXPECT_GT(warm_start_epochs, 0);
+  EXPECT_EQ(shaped.bc_pretrain_epochs, warm_start_epochs);
+  const TrainerConfig shaped_hopper =
+      read_trainer_config(Config::from_file(shaped_file), "hopper");
+  EXPECT_TRUE(shaped_hopper.discriminator.state_only);
+  EXPECT_EQ(shaped_hopper.bc_pretrain_epochs, 0);  // reward_source.yaml's
   // The disabled ant takes antgoal's section (a YAML alias).
   EXPECT_TRUE(
       read_trainer_config(Config::from_file(shipped), "antgoal_disabled")

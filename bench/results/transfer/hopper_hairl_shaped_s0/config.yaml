@@ -1,7 +1,7 @@
 task: "hopper"
 algo: "hairl"
 seed: 0
-iterations: 500
+iterations: 600
 demo_steps: 1000
 reward: ""
 e_step: "viterbi"
@@ -30,7 +30,7 @@ posterior_lr: 0.001
 bc_epochs: 10
 bc_minibatch: 256
 bc_lr: 0.001
-bc_pretrain_epochs: 20
+bc_pretrain_epochs: 0
 bc_pretrain_fits_std: true
 bc_interleave_epochs: 0
 eval_every: 5

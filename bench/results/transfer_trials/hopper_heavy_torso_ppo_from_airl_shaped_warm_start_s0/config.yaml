@@ -1,9 +1,9 @@
-task: "hopper"
-algo: "hairl"
+task: "hopper_heavy_torso"
+algo: "ppo"
 seed: 0
-iterations: 600
+iterations: 750
 demo_steps: 1000
-reward: ""
+reward: "/work/main/bench/results/transfer/hopper_airl_shaped_s0/reward.pt"
 e_step: "viterbi"
 demo_labels: "use"
 il_weight: 1
@@ -15,7 +15,7 @@ airl_option_temperature: 1
 airl_log_pi: "sampled"
 argmax_option_envs: 0
 absorbing: false
-log_std_max_drop: 1
+log_std_max_drop: 0
 discriminator_every: 3
 discriminator_epochs: 10
 discriminator_max_accuracy: 0.80000000000000004
@@ -30,7 +30,7 @@ posterior_lr: 0.001
 bc_epochs: 10
 bc_minibatch: 256
 bc_lr: 0.001
-bc_pretrain_epochs: 0
+bc_pretrain_epochs: 20
 bc_pretrain_fits_std: true
 bc_interleave_epochs: 0
 eval_every: 5
@@ -39,7 +39,7 @@ final_episodes: 20
 checkpoint_every: 10
 threads: 1
 policy:
-  kind: "option"
+  kind: "flat"
   options: 4
   embedding: 40
   heads: 1
@@ -48,10 +48,10 @@ policy:
   actor_hidden: [64, 64]
   critic_hidden: [64, 64]
   activation: "relu"
-  log_std: "state"
-  log_std_init: -0.5
+  log_std: "parameter"
+  log_std_init: 0
   log_std_min: -20
-  log_std_max: -1
+  log_std_max: 2
   mean_limit: 10
 ppo:
   envs: 8
@@ -62,9 +62,9 @@ ppo:
   gamma: 0.98999999999999999
   lambda: 0.94999999999999996
   clip: 0.20000000000000001
-  lr_high: 0.0001
-  lr_low: 0.0001
-  lr_critic: 0.0001
+  lr_high: 0.00029999999999999997
+  lr_low: 0.00029999999999999997
+  lr_critic: 0.00029999999999999997
   lr_schedule: "linear"
   adam_eps: 1.0000000000000001e-05
   entropy_high: 0
@@ -78,8 +78,8 @@ ppo:
 discriminator:
   hidden: [256, 256]
   activation: "relu"
-  state_only: true
-  shaped: true
+  state_only: false
+  shaped: false
 posterior:
   hidden: 64
   layers: 2

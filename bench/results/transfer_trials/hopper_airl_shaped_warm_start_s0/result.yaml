@@ -12,4 +12,4 @@ final_mean: 3439.437946
 final_std: 2.459657721
 final_min: 3434.409166
 final_max: 3443.742024
-policy: /work/main/bench/results/transfer/hopper_airl_shaped_s0/policy.pt
+policy: /work/main/bench/results/transfer_trials/hopper_airl_shaped_warm_start_s0/policy.pt

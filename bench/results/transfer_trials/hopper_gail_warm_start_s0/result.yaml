@@ -1,0 +1,15 @@
+task: hopper
+algo: gail
+seed: 0
+iterations: 500
+env_steps: 2048000
+seconds: 694.7870863
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 3525.670578
+final_episodes: 20
+final_mean: 3485.502731
+final_std: 7.25133615
+final_min: 3470.054624
+final_max: 3496.646354
+policy: /work/main/bench/results/transfer_trials/hopper_gail_warm_start_s0/policy.pt
