@@ -1,0 +1,15 @@
+task: hopper
+algo: airl
+seed: 0
+iterations: 600
+env_steps: 2457600
+seconds: 1328.493438
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 1028.694147
+final_episodes: 20
+final_mean: 1028.528031
+final_std: 0.5530644295
+final_min: 1027.345826
+final_max: 1029.418673
+policy: /work/main/bench/results/transfer/hopper_airl_shaped_s0/policy.pt
