@@ -1,0 +1,15 @@
+task: hopper_heavy_torso
+algo: ppo
+seed: 0
+iterations: 750
+env_steps: 3072000
+seconds: 1019.664286
+demo_steps: 0
+demo_return: nan
+best_eval_return: 1175.710808
+final_episodes: 20
+final_mean: 1176.087539
+final_std: 1.781121943
+final_min: 1173.040967
+final_max: 1179.867682
+policy: /work/main/bench/results/transfer/hopper_heavy_torso_ppo_from_gail_s0/policy.pt
