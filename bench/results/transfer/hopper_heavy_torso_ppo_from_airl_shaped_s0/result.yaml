@@ -1,0 +1,15 @@
+task: hopper_heavy_torso
+algo: ppo
+seed: 0
+iterations: 750
+env_steps: 3072000
+seconds: 1129.132611
+demo_steps: 0
+demo_return: nan
+best_eval_return: 1039.553182
+final_episodes: 20
+final_mean: 1026.835069
+final_std: 0.544774861
+final_min: 1025.650226
+final_max: 1027.744112
+policy: /work/main/bench/results/transfer/hopper_heavy_torso_ppo_from_airl_shaped_s0/policy.pt
