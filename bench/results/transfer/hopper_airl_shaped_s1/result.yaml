@@ -1,0 +1,15 @@
+task: hopper
+algo: airl
+seed: 1
+iterations: 600
+env_steps: 2457600
+seconds: 1083.405647
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 1025.092482
+final_episodes: 20
+final_mean: 999.8975314
+final_std: 0.7828849962
+final_min: 998.2391577
+final_max: 1001.296976
+policy: /work/main/bench/results/transfer/hopper_airl_shaped_s1/policy.pt

@@ -1,0 +1,15 @@
+task: hopper
+algo: gail
+seed: 1
+iterations: 600
+env_steps: 2457600
+seconds: 975.1737982
+demo_steps: 1000
+demo_return: 3588.357349
+best_eval_return: 1029.746925
+final_episodes: 20
+final_mean: 1029.041215
+final_std: 0.7157828361
+final_min: 1027.465475
+final_max: 1030.026546
+policy: /work/main/bench/results/transfer/hopper_gail_s1/policy.pt
