@@ -18,26 +18,34 @@ using test::join;
 using test::kAct;
 using test::kObs;
 
+// Observation `t` of episode `id` as these tests send it: stamped by episode
+// and step, its values the step.
+Observation step_observation(uint64_t id, int t, bool end) {
+  Observation o;
+  o.header.stamp = ros::Time(1.0 + id + t * 0.01);
+  o.episode = id;
+  o.step = t;
+  o.reward = t == 0 ? 0.0 : 1.0;
+  o.observation.assign(kObs, t);
+  o.terminated = end;
+  return o;
+}
+
+// The action answering `o`, every value `value`.
+Action answer(const Observation& o, double value) {
+  Action a;
+  a.header.stamp = o.header.stamp;
+  a.action.assign(kAct, value);
+  return a;
+}
+
 // Actions travel on other connections than the observations and may come
 // after an episode's terminal observation: the episode counts (and the
 // recording keeps writing) once its last action is in, and is skipped when
 // the next episode ends without it, so every counted episode reads back.
 TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsActionsAreIn) {
-  const auto observation = [](uint64_t id, int t, bool end) {
-    Observation o;
-    o.header.stamp = ros::Time(1.0 + id + t * 0.01);
-    o.episode = id;
-    o.step = t;
-    o.reward = t == 0 ? 0.0 : 1.0;
-    o.observation.assign(kObs, t);
-    o.terminated = end;
-    return o;
-  };
   const auto action = [](const Observation& o) {
-    Action a;
-    a.header.stamp = o.header.stamp;
-    a.action.assign(kAct, -static_cast<double>(o.step));
-    return a;
+    return answer(o, -static_cast<double>(o.step));
   };
   // Episode `id` of 3 steps, whose actions at the `late` steps come after
   // its end (those returned) and whose action at `lost` never comes.
@@ -45,7 +53,7 @@ TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsActionsAreIn) {
   const auto episode = [&](uint64_t id, std::set<int> late, int lost) {
     std::vector<Action> withheld;
     for (int t = 0; t < 3; ++t) {
-      const Observation o = observation(id, t, false);
+      const Observation o = step_observation(id, t, false);
       recording.add(o);
       if (late.count(t)) {
         withheld.push_back(action(o));
@@ -53,7 +61,7 @@ TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsActionsAreIn) {
         recording.add(action(o));
       }
     }
-    recording.add(observation(id, 3, true));
+    recording.add(step_observation(id, 3, true));
     return withheld;
   };
   episode(0, {}, 1);                  // lost a middle action
@@ -70,7 +78,7 @@ TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsActionsAreIn) {
   EXPECT_FALSE(recording.done());
   // The next episode starts before the last action is in: held back, and
   // dropped once that action completes the recording.
-  recording.add(observation(3, 0, false));
+  recording.add(step_observation(3, 0, false));
   EXPECT_TRUE(recording.add(late_last[0]));
   EXPECT_EQ(recording.episodes(), 2);
   EXPECT_EQ(recording.last_episode().id, 2u);
@@ -92,20 +100,10 @@ TEST_F(DemoBagTest, ARecordingCountsAnEpisodeOnceItsActionsAreIn) {
 // written after all when an action of that episode never comes.
 TEST_F(DemoBagTest, ARecordingWhoseLastActionIsLostTakesTheNextEpisode) {
   DemoRecording recording(path("lost_last.bag"), info(), 1);
-  const auto step = [&](uint64_t id, int t, bool end, bool answer) {
-    Observation o;
-    o.header.stamp = ros::Time(1.0 + id + t * 0.01);
-    o.episode = id;
-    o.step = t;
-    o.observation.assign(kObs, t);
-    o.terminated = end;
+  const auto step = [&](uint64_t id, int t, bool end, bool answered) {
+    const Observation o = step_observation(id, t, end);
     const bool completed = recording.add(o);
-    if (answer) {
-      Action a;
-      a.header.stamp = o.header.stamp;
-      a.action.assign(kAct, static_cast<double>(id));
-      recording.add(a);
-    }
+    if (answered) recording.add(answer(o, static_cast<double>(id)));
     return completed;
   };
   step(1, 0, false, true);
@@ -127,19 +125,10 @@ TEST_F(DemoBagTest, ARecordingWhoseLastActionIsLostTakesTheNextEpisode) {
 // under way, including those answering an episode it joined part-way.
 TEST_F(DemoBagTest, ARecordingHoldsOnlyTheActionsOfEpisodesUnderWay) {
   DemoRecording recording(path("long.bag"), info(), 0);
-  const auto step = [&](uint64_t id, int t, bool end, bool answer) {
-    Observation o;
-    o.header.stamp = ros::Time(1.0 + id + t * 0.01);
-    o.episode = id;
-    o.step = t;
-    o.observation.assign(kObs, t);
-    o.terminated = end;
+  const auto step = [&](uint64_t id, int t, bool end, bool answered) {
+    const Observation o = step_observation(id, t, end);
     recording.add(o);
-    if (!answer) return;
-    Action a;
-    a.header.stamp = o.header.stamp;
-    a.action.assign(kAct, 0.0);
-    recording.add(a);
+    if (answered) recording.add(answer(o, 0.0));
   };
   for (int t = 5; t < 10; ++t) step(0, t, false, true);  // joined part-way
   EXPECT_EQ(recording.held_actions(), 5u);
