@@ -1,0 +1,11 @@
+task: hopper_heavy_torso
+seed: 0
+env_steps: 3072000
+seconds: 778.7953146
+steps_per_second: 3944.553777
+checkpoint: /work/main/bench/results/transfer/hopper_heavy_torso_true_reward_s0/expert.pt
+eval_episodes: 10
+eval_mean: 1610.719312
+eval_std: 94.91537616
+eval_min: 1463.923248
+eval_max: 1784.627052
