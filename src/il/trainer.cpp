@@ -154,23 +154,12 @@ Trainer::Trainer(const TrainerConfig& config, const Demonstrations& demos,
   }
   // Behaviour cloning starts from the demos' statistics (pure BC never
   // rolls out).
-  const bool warm_start = s.reward && config.bc_pretrain_epochs > 0;
-  if (s.algo.imitation == Imitation::kBc || warm_start) {
+  if (s.algo.imitation == Imitation::kBc) {
     s.policy()->update_normalizer(s.demos.observations);
   }
-  if (warm_start) {
-    // A warm start: behaviour cloning (EM with Viterbi for options), one
-    // epoch per E-step.
-    BehaviourCloning warm_start(s.policy(), config.bc_lr, config.bc_minibatch);
+  if (s.warm_start_due(0)) {
     TrainerProgress ignored;
-    // Before the posterior has seen a rollout only Viterbi can label; the
-    // first rounds label k-means-like, so that the options split.
-    for (int e = 0; e < config.bc_pretrain_epochs; ++e) {
-      s.clone_demos(warm_start, 1,
-                    e < kNearestMeanRounds ? DemoLabeling::kNearestMean
-                                           : DemoLabeling::kViterbi,
-                    config.bc_pretrain_fits_std, ignored);
-    }
+    s.warm_start(ignored);
   }
 
   std::filesystem::create_directories(output_dir);
@@ -286,6 +275,19 @@ void Trainer::State::clone_demos(BehaviourCloning& cloner, int epochs,
   p.time_ppo += seconds_since(start);
 }
 
+void Trainer::State::warm_start(TrainerProgress& p) {
+  policy()->update_normalizer(demos.observations);
+  BehaviourCloning cloner(policy(), config.bc_lr, config.bc_minibatch);
+  // Before the posterior has seen a rollout only Viterbi can label; the
+  // first rounds label k-means-like, so that the options split.
+  for (int e = 0; e < config.bc_pretrain_epochs; ++e) {
+    clone_demos(cloner, 1,
+                e < kNearestMeanRounds ? DemoLabeling::kNearestMean
+                                       : DemoLabeling::kViterbi,
+                config.bc_pretrain_fits_std, p);
+  }
+}
+
 Trainer::State::PosteriorStep Trainer::State::posterior_step(
     const Rollout& rollout, TrainerProgress& p) {
   const auto start = Clock::now();
@@ -329,6 +331,7 @@ TrainerProgress Trainer::iterate() {
       static_cast<double>(s.iteration) / s.config.iterations;
   const PpoConfig& ppo = s.config.ppo;
   Policy& policy = s.policy();
+  if (s.iteration > 0 && s.warm_start_due(s.iteration)) s.warm_start(p);
   policy->set_log_std_max(s.config.policy.log_std_max -
                           s.config.log_std_max_drop * progress);
   if (s.algo.imitation == Imitation::kBc) {

@@ -129,6 +129,11 @@ void TrainerConfig::validate() const {
           "discriminator_weight_decay and gradient_penalty must be >= 0");
   require(bc_pretrain_epochs >= 0 && bc_interleave_epochs >= 0,
           "bc_pretrain_epochs and bc_interleave_epochs must be >= 0");
+  require(bc_pretrain_after >= 0 &&
+              (bc_pretrain_epochs == 0 || bc_pretrain_after < iterations),
+          "bc_pretrain_after is " + std::to_string(bc_pretrain_after) +
+              "; expected 0 to iterations - 1 (" +
+              std::to_string(iterations - 1) + ") for a warm start to run");
   require(posterior_epochs >= 1 && bc_epochs >= 1 && bc_minibatch >= 1,
           "posterior_epochs, bc_epochs and bc_minibatch must be positive");
   require(eval_every >= 1 && eval_episodes >= 1 && final_episodes >= 1 &&

@@ -83,6 +83,14 @@ struct Trainer::State {
   // `labeling` (see BehaviourCloning::fit).
   void clone_demos(BehaviourCloning& cloning, int epochs, DemoLabeling labeling,
                    bool fit_std, TrainerProgress& p);
+  // The warm start: the demos' statistics into the normaliser, then
+  // bc_pretrain_epochs of behaviour cloning (EM with Viterbi for options).
+  void warm_start(TrainerProgress& p);
+  // Whether the warm start runs before the iteration after `done` ones.
+  bool warm_start_due(int done) const {
+    return reward && config.bc_pretrain_epochs > 0 &&
+           config.bc_pretrain_after == done;
+  }
   // The posterior's bonus log P(Z | ...) of the rollout's options, and its
   // update on them to run after (beside PPO's: they share no parameter and
   // the posterior draws nothing). The update reads `rollout` and writes

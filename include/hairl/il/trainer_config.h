@@ -114,6 +114,9 @@ struct TrainerConfig {
   double bc_lr = 1e-3;
   // Behaviour-cloning epochs before adversarial training (a warm start).
   int bc_pretrain_epochs = 20;
+  // Iterations of adversarial training before the warm start (0: it comes
+  // first), so that the discriminator has seen the fresh policy's behaviour.
+  int bc_pretrain_after = 0;
   // false: the warm start fits the low level's means only, leaving its std
   // where it starts (config/hairl.yaml says why).
   bool bc_pretrain_fits_std = true;
@@ -178,6 +181,7 @@ struct TrainerConfig {
     v("bc_minibatch", bc_minibatch);
     v("bc_lr", bc_lr);
     v("bc_pretrain_epochs", bc_pretrain_epochs);
+    v("bc_pretrain_after", bc_pretrain_after);
     v("bc_pretrain_fits_std", bc_pretrain_fits_std);
     v("bc_interleave_epochs", bc_interleave_epochs);
     v("eval_every", eval_every);

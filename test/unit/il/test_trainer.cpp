@@ -133,6 +133,44 @@ TEST(Trainer, WarmStartFitsTheStdOnlyWhenAsked) {
   EXPECT_NEAR(kept, start, 0.2);
 }
 
+// bc_pretrain_after delays the warm start: the policy rolls out unchanged for
+// that many iterations, and the next one starts by cloning the demos (its row
+// carries the cloning's loss, and the fitted std has shrunk).
+TEST(Trainer, ADelayedWarmStartClonesTheDemosAfterItsIterations) {
+  const Demonstrations demos = scripted_demos("hopper", 2, 60);
+  const torch::Tensor observations =
+      demo_tensor(demos.episodes[0].observations);
+  TrainerConfig config = tiny_config("hairl");
+  config.bc_pretrain_epochs = 300;
+  config.bc_pretrain_after = 2;
+  Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("warm_later"));
+  const auto mean_log_std = [&] {
+    torch::NoGradGuard no_grad;
+    Policy policy = trainer.policy();
+    const torch::Tensor option =
+        torch::zeros({observations.size(0)}, torch::kLong);
+    return policy->action_distribution(policy->normalize(observations), option)
+        .log_std.mean()
+        .item<double>();
+  };
+  const double start = mean_log_std();
+  std::vector<double> bc_losses;
+  for (int i = 0; i < 2; ++i) bc_losses.push_back(trainer.iterate().bc_loss);
+  const double before = mean_log_std();
+  bc_losses.push_back(trainer.iterate().bc_loss);
+  RecordProperty("log_std", std::to_string(start) + " " +
+                                std::to_string(before) + " " +
+                                std::to_string(mean_log_std()));
+  EXPECT_TRUE(std::isnan(bc_losses[0]) && std::isnan(bc_losses[1]));
+  EXPECT_TRUE(std::isfinite(bc_losses[2]));
+  EXPECT_NEAR(before, start, 0.2);  // two PPO updates, no cloning
+  EXPECT_LT(mean_log_std(), start - 0.5);
+  config.bc_pretrain_after = config.iterations;  // would never run
+  EXPECT_THROW(config.validate(), std::invalid_argument);
+  config.bc_pretrain_after = -1;
+  EXPECT_THROW(config.validate(), std::invalid_argument);
+}
+
 // bc_interleave_epochs clones the demos after every PPO update: the policy's
 // mean actions end nearer the demos' than PPO alone leaves them.
 TEST(Trainer, InterleavedCloningPullsTheMeansToTheDemos) {

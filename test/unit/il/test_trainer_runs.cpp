@@ -24,14 +24,25 @@ namespace {
 using test::metrics_without_times;
 
 // A run stopped between checkpoints resumes to the same result, shaped f
-// (its potential h in the state) or not.
+// (its potential h in the state) or not, and with a warm start after the
+// checkpoint it resumes from.
 TEST(Trainer, ResumesAKilledRunToTheSameResult) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
-  for (const bool shaped : {false, true}) {
-    SCOPED_TRACE(shaped ? "shaped" : "unshaped");
+  enum class Variant { kUnshaped, kShaped, kLaterWarmStart };
+  for (const Variant variant :
+       {Variant::kUnshaped, Variant::kShaped, Variant::kLaterWarmStart}) {
+    const bool shaped = variant == Variant::kShaped;
+    const std::string name = variant == Variant::kShaped ? "_shaped"
+                             : variant == Variant::kLaterWarmStart
+                                 ? "_warm_later"
+                                 : "";
+    SCOPED_TRACE("variant" + name);
     TrainerConfig config = tiny_config("hairl");
     config.discriminator.shaped = shaped;
-    const std::string name = shaped ? "_shaped" : "";
+    if (variant == Variant::kLaterWarmStart) {
+      config.bc_pretrain_epochs = 3;
+      config.bc_pretrain_after = 2;  // the resumed part's first iteration
+    }
     const std::string whole = fresh_dir("whole" + name),
                       killed = fresh_dir("killed" + name);
     std::atomic<bool> stop{false};
