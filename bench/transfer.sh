@@ -25,7 +25,13 @@
 # 5. the true reward: PPO on the changed task's own reward with the task's
 #    expert settings (config/expert_TASK.yaml), as many env steps as a PPO
 #    run of step 2, the line a transferred reward is measured against
-#    (AIRL's table has it too).
+#    (AIRL's table has it too);
+# 6. what each learned reward pays, in the original task: the mean learned
+#    return of the demo episodes and of a robot that stands
+#    (bench/results/transfer_demos/TASK_standing.bag, 3 episodes of a
+#    policy that stands, where there is one), by hairl_reward eval, into
+#    bench/results/transfer_rewards.csv. PPO from scratch learns to stand
+#    first, so a reward that pays standing above the demos keeps it there.
 #
 # Runs resume where they stopped (finished ones are skipped); PARALLEL runs
 # at once (default 2, one thread each). Every finished run or evaluation
@@ -51,12 +57,15 @@ source "$(dirname "$0")/resumable_run.sh"
 [ -z "${HAIRL_LIBS:-}" ] || export LD_LIBRARY_PATH="$HAIRL_LIBS:$LD_LIBRARY_PATH"
 out="$repo/bench/results/transfer"
 csv="$repo/bench/results/transfer.csv"
+rewards_csv="$repo/bench/results/transfer_rewards.csv"
 mkdir -p "$out"
 [ -f "$csv" ] || echo "task,method,reward_from,seed,iterations,env_steps,seconds,final_mean,final_std,final_min,final_max,best_eval_return" > "$csv"
+[ -f "$rewards_csv" ] || echo "task,reward_from,seed,demo_episodes,demo_learned_return,rank_correlation,standing_episodes,standing_learned_return" > "$rewards_csv"
 tool="${HAIRL_TRAIN:-$ws/devel/bin/hairl_train}"
 evaluate="$(dirname "$tool")/hairl_evaluate"
+learned="$(dirname "$tool")/hairl_reward"
 train_expert="${HAIRL_TRAIN_EXPERT:-$ws/devel/lib/hairl/train_expert}"
-export out csv tool evaluate train_expert repo
+export out csv rewards_csv tool evaluate learned train_expert repo
 
 # Per task: its changed variant and demos (demo steps and imitation budget:
 # config/hairl.yaml's, with its task sections).
@@ -122,9 +131,31 @@ truth_run() {
   echo "$changed,ppo_true_reward,true,$seed,$iterations,$(result_value "$d" env_steps),$(result_value "$d" seconds),$stats,$(result_value "$d" eval_mean)" >> "$csv"
   echo "done $name: $stats (mean, std, min, max; its best checkpoint $(result_value "$d" eval_mean))"
 }
+# Step 6: what reward run TASK_SOURCE_sSEED's reward pays the demos and a
+# robot that stands.
+reward_row() {
+  local task=$1 from=$2 seed=$3 d="$out/$1_$2_s$3"
+  local standing="$repo/bench/results/transfer_demos/${task}_standing.bag"
+  [ -f "$d/result.yaml" ] || return 0
+  grep -q "^$task,$from,$seed," "$rewards_csv" && return 0
+  local demos standing_stats=","
+  demos=$(learned_stats "$d" "$(demos_of "$task")")
+  [ -f "$standing" ] && standing_stats=$(learned_stats "$d" "$standing" | cut -d, -f1,2)
+  echo "$task,$from,$seed,$demos,$standing_stats" >> "$rewards_csv"
+  echo "reward of $(basename "$d"): demos, rank correlation, standing: $demos,$standing_stats"
+}
+# "episodes,mean learned return,rank correlation" of RUN's reward.pt on BAG
+# (options decoded by the run's policy).
+learned_stats() {
+  # hairl_reward eval: a line "BAG#K LENGTH LEARNED TRUE" per episode, then
+  # "... rank correlation of learned and true returns: R".
+  "$learned" eval "$1/reward.pt" "$2" --policy "$1/policy.pt" |
+    awk '$1 ~ /#[0-9]+$/ { sum += $3; n++ } /rank correlation/ { r = $NF }
+         END { printf "%d,%.1f,%s", n, sum / n, r }'
+}
 # The job lines given, PARALLEL at once.
 run_jobs() { printf '%s\n' "$@" | xargs -P "${PARALLEL:-2}" -L 1 bash -c '"$@"' _; }
-export -f resumable_run result_value reward_run use_run policy_row evaluation_stats truth_run
+export -f resumable_run result_value reward_run use_run policy_row reward_row learned_stats evaluation_stats truth_run
 
 tasks=${TASKS:-hopper antgoal}
 for task in $tasks; do
@@ -160,7 +191,10 @@ run_jobs "${jobs[@]}"
 
 for seed in $seeds; do
   for task in $tasks; do
-    for from in $sources; do policy_row "$task" "$from" "$seed"; done
+    for from in $sources; do
+      policy_row "$task" "$from" "$seed"
+      reward_row "$task" "$from" "$seed"
+    done
   done
 done
 
@@ -170,4 +204,4 @@ for seed in $seeds; do
 done
 run_jobs "${jobs[@]}"
 
-python3 "$repo/bench/transfer_summary.py" "$csv"
+python3 "$repo/bench/transfer_summary.py" "$csv" "$rewards_csv"

@@ -3,7 +3,9 @@
 method's true return there (final policy, 20 deterministic episodes), mean
 +- std over seeds with the seeds' own figures (markdown). Methods: PPO on a
 learned reward (by source), direct imitation of the original demos, the
-source runs' own policies unchanged, and PPO on the true reward."""
+source runs' own policies unchanged, and PPO on the true reward. With a
+second file (bench/results/transfer_rewards.csv), what each learned reward
+pays the demos and a robot that stands, per seed."""
 import csv
 import statistics
 import sys
@@ -11,6 +13,8 @@ from collections import defaultdict
 
 rows = list(csv.DictReader(open(sys.argv[1] if len(sys.argv) > 1 else
                                 "bench/results/transfer.csv")))
+rewards_file = sys.argv[2] if len(sys.argv) > 2 else \
+    "bench/results/transfer_rewards.csv"
 results = defaultdict(dict)
 for r in rows:
     results[(r["task"], r["method"], r["reward_from"])][int(r["seed"])] = \
@@ -38,3 +42,19 @@ for (task, method, source), by_seed in sorted(results.items()):
               else f"{values[0]:.1f}")
     seeds = ", ".join(f"{s}: {v:.1f}" for s, v in sorted(by_seed.items()))
     print(f"| {task} | {label(method, source)} | {spread} | {seeds} |")
+
+try:
+    reward_rows = list(csv.DictReader(open(rewards_file)))
+except FileNotFoundError:
+    reward_rows = []
+if reward_rows:
+    print()
+    print("| task | reward of | seed | learned return of a demo episode "
+          "(rank correlation with the true) | of a robot that stands |")
+    print("| --- | --- | --- | --- | --- |")
+    for r in sorted(reward_rows, key=lambda r: (r["task"], r["reward_from"],
+                                                int(r["seed"]))):
+        standing = r["standing_learned_return"] or "-"
+        print(f"| {r['task']} | {r['reward_from']} | {r['seed']} | "
+              f"{float(r['demo_learned_return']):.1f} "
+              f"({r['rank_correlation']}) | {standing} |")
