@@ -1,8 +1,10 @@
-// Command-line numbers for the tools: a bad value is refused naming its
-// flag (std::stoi alone says only "stoi").
+// Command lines of the tools: numbers, refused naming their flag (std::stoi
+// alone says only "stoi"), and the usage.
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +27,24 @@ inline int64_t integer_argument(const std::string& flag,
         "'; expected an integer >= " + std::to_string(min));
   }
   return number;
+}
+
+// Whether the command line asks for the tool's usage: --help or -h anywhere.
+inline bool asks_for_help(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 ||
+        std::strcmp(argv[i], "-h") == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// A tool's usage, and the exit status to return: asked for, on stdout with
+// 0; otherwise (a command line the tool cannot run) on stderr with 2.
+inline int print_usage(const char* usage, bool asked) {
+  std::fputs(usage, asked ? stdout : stderr);
+  return asked ? 0 : 2;
 }
 
 }  // namespace hairl

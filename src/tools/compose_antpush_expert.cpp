@@ -8,14 +8,17 @@
 // antpush that every policy tool and node loads.
 #include <cstdio>
 
+#include "arguments.h"
 #include "hairl/io/checkpoint.h"
 #include "hairl/nn/antpush_expert.h"
 
+namespace {
+constexpr char kUsage[] = "usage: compose_antpush_expert SKILL.pt OUTPUT.pt\n";
+}  // namespace
+
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: compose_antpush_expert SKILL.pt OUTPUT.pt\n");
-    return 2;
-  }
+  if (hairl::asks_for_help(argc, argv)) return hairl::print_usage(kUsage, true);
+  if (argc != 3) return hairl::print_usage(kUsage, false);
   try {
     hairl::PolicyCheckpoint skill = hairl::load_policy(argv[1]);
     if (skill.task != "antgoal") {

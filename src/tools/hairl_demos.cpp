@@ -12,17 +12,19 @@
 #include <string>
 #include <vector>
 
+#include "arguments.h"
 #include "hairl/ros/demo_bag.h"
 
 namespace {
-int usage() {
-  std::fprintf(stderr,
-               "usage: hairl_demos info BAG... [--task NAME] [--csv FILE]\n");
-  return 2;
-}
+constexpr char kUsage[] =
+    "usage: hairl_demos info BAG... [--task NAME] [--csv FILE]\n";
+int usage() { return hairl::print_usage(kUsage, false); }
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (hairl::asks_for_help(argc, argv)) {
+    return hairl::print_usage(kUsage, true);
+  }
   if (argc < 3 || std::string(argv[1]) != "info") return usage();
   std::vector<std::string> bags;
   std::string task, csv;

@@ -19,16 +19,17 @@
 #include "hairl/ros/demo_bag.h"
 
 namespace {
-int usage() {
-  std::fprintf(stderr,
-               "usage: hairl_evaluate POLICY.pt [--episodes N] [--seed N] "
-               "[--sampled | --sampled-options] [--bag OUT.bag] [--task T] "
-               "[--models DIR]\n");
-  return 2;
-}
+constexpr char kUsage[] =
+    "usage: hairl_evaluate POLICY.pt [--episodes N] [--seed N] "
+    "[--sampled | --sampled-options] [--bag OUT.bag] [--task T] "
+    "[--models DIR]\n";
+int usage() { return hairl::print_usage(kUsage, false); }
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (hairl::asks_for_help(argc, argv)) {
+    return hairl::print_usage(kUsage, true);
+  }
   if (argc < 2) return usage();
   const std::string path = argv[1];
   int64_t episodes = 20;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "arguments.h"
 #include "hairl/core/text.h"
 #include "hairl/ros/demo_bag.h"
 #include "hairl/sim/model.h"
@@ -20,13 +21,11 @@
 
 namespace {
 
-int usage() {
-  std::fprintf(stderr,
-               "usage: hairl_import INPUT.torch OUTPUT.bag [--task NAME] "
-               "[--models DIR] [--force]\n"
-               "  (an existing OUTPUT.bag is kept unless --force)\n");
-  return 2;
-}
+constexpr char kUsage[] =
+    "usage: hairl_import INPUT.torch OUTPUT.bag [--task NAME] "
+    "[--models DIR] [--force]\n"
+    "  (an existing OUTPUT.bag is kept unless --force)\n";
+int usage() { return hairl::print_usage(kUsage, false); }
 
 // The task whose observation and action sizes these are.
 std::string guess_task(int64_t obs, int64_t act, const std::string& models) {
@@ -44,6 +43,9 @@ std::string guess_task(int64_t obs, int64_t act, const std::string& models) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (hairl::asks_for_help(argc, argv)) {
+    return hairl::print_usage(kUsage, true);
+  }
   if (argc < 3) return usage();
   const std::string input = argv[1], output = argv[2];
   std::string task_name, models = HAIRL_MODEL_DIR;

@@ -29,16 +29,14 @@
 
 namespace {
 
-int usage() {
-  std::fprintf(stderr,
-               "usage: hairl_render POLICY.pt OUT.mp4 [--episodes N] "
-               "[--seed N] [--sampled | --sampled-options] [--size WxH] "
-               "[--camera track|top|NAME] [--frames DIR] [--models DIR]\n"
-               "       hairl_render DEMOS.bag OUT.mp4 [--episodes N] "
-               "[--size WxH] [--camera track|top|NAME] [--frames DIR] "
-               "[--models DIR]\n");
-  return 2;
-}
+constexpr char kUsage[] =
+    "usage: hairl_render POLICY.pt OUT.mp4 [--episodes N] "
+    "[--seed N] [--sampled | --sampled-options] [--size WxH] "
+    "[--camera track|top|NAME] [--frames DIR] [--models DIR]\n"
+    "       hairl_render DEMOS.bag OUT.mp4 [--episodes N] "
+    "[--size WxH] [--camera track|top|NAME] [--frames DIR] "
+    "[--models DIR]\n";
+int usage() { return hairl::print_usage(kUsage, false); }
 
 // The bag's first `episodes` episodes, their poses set by joint-state name.
 hairl::EpisodeFilm bag_film(const hairl::BagPoses& poses, const mjModel& model,
@@ -68,6 +66,9 @@ hairl::EpisodeFilm bag_film(const hairl::BagPoses& poses, const mjModel& model,
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (hairl::asks_for_help(argc, argv)) {
+    return hairl::print_usage(kUsage, true);
+  }
   if (argc < 3) return usage();
   const std::string source = argv[1], mp4 = argv[2];
   const bool from_bag = hairl::ends_with(source, ".bag");

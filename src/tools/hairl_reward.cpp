@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "arguments.h"
 #include "hairl/il/learned_reward.h"
 #include "hairl/io/checkpoint.h"
 #include "hairl/rl/control_limits.h"
@@ -22,13 +23,11 @@
 #include "hairl/sim/task.h"
 
 namespace {
-int usage() {
-  std::fprintf(stderr,
-               "usage: hairl_reward info REWARD.pt\n"
-               "       hairl_reward eval REWARD.pt BAG [BAG...] "
-               "[--policy POLICY.pt] [--models DIR]\n");
-  return 2;
-}
+constexpr char kUsage[] =
+    "usage: hairl_reward info REWARD.pt\n"
+    "       hairl_reward eval REWARD.pt BAG [BAG...] "
+    "[--policy POLICY.pt] [--models DIR]\n";
+int usage() { return hairl::print_usage(kUsage, false); }
 
 void info(const std::string& path) {
   const hairl::LearnedReward reward(hairl::load_reward(path));
@@ -142,6 +141,9 @@ int eval(const std::string& path, const std::vector<std::string>& bags,
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (hairl::asks_for_help(argc, argv)) {
+    return hairl::print_usage(kUsage, true);
+  }
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() < 2) return usage();
   try {

@@ -28,17 +28,15 @@ namespace {
 std::atomic<bool> stop_requested{false};
 void on_signal(int) { stop_requested = true; }
 
-int usage() {
-  std::fprintf(stderr,
-               "usage: hairl_train CONFIG.yaml OUTPUT_DIR --demos BAG [BAG...] "
-               "[--algo A] [--task T] [--seed N] [--iterations N] "
-               "[--demo-steps N] [--threads N|auto] [--models DIR]\n"
-               "       hairl_train CONFIG.yaml OUTPUT_DIR --algo "
-               "ppo|option_ppo --reward REWARD.pt [...]\n"
-               "       hairl_train --resume OUTPUT_DIR [--iterations N] "
-               "[--models DIR]\n");
-  return 2;
-}
+constexpr char kUsage[] =
+    "usage: hairl_train CONFIG.yaml OUTPUT_DIR --demos BAG [BAG...] "
+    "[--algo A] [--task T] [--seed N] [--iterations N] "
+    "[--demo-steps N] [--threads N|auto] [--models DIR]\n"
+    "       hairl_train CONFIG.yaml OUTPUT_DIR --algo "
+    "ppo|option_ppo --reward REWARD.pt [...]\n"
+    "       hairl_train --resume OUTPUT_DIR [--iterations N] "
+    "[--models DIR]\n";
+int usage() { return hairl::print_usage(kUsage, false); }
 
 void print(const hairl::TrainerProgress& p) {
   std::printf("%s\n", hairl::progress_line(p).c_str());
@@ -47,6 +45,9 @@ void print(const hairl::TrainerProgress& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (hairl::asks_for_help(argc, argv)) {
+    return hairl::print_usage(kUsage, true);
+  }
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];

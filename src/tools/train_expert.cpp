@@ -16,15 +16,16 @@
 #include "hairl/rl/expert_training.h"
 
 namespace {
-int usage() {
-  std::fprintf(stderr,
-               "usage: train_expert CONFIG.yaml OUTPUT_DIR [--models DIR] "
-               "[--seed N] [--steps N] [--threads N|auto]\n");
-  return 2;
-}
+constexpr char kUsage[] =
+    "usage: train_expert CONFIG.yaml OUTPUT_DIR [--models DIR] "
+    "[--seed N] [--steps N] [--threads N|auto]\n";
+int usage() { return hairl::print_usage(kUsage, false); }
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (hairl::asks_for_help(argc, argv)) {
+    return hairl::print_usage(kUsage, true);
+  }
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];

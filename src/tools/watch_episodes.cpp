@@ -10,6 +10,7 @@
 #include <set>
 #include <string>
 
+#include "arguments.h"
 #include "hairl/ros/params.h"
 
 namespace {
@@ -21,12 +22,8 @@ constexpr const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::printf("%s", kUsage);
-      return 0;
-    }
+  if (hairl::asks_for_help(argc, argv)) {
+    return hairl::print_usage(kUsage, true);
   }
   ros::init(argc, argv, "watch_episodes", ros::init_options::AnonymousName);
   ros::NodeHandle nh, pnh("~");

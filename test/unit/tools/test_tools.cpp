@@ -131,7 +131,7 @@ std::string shown_output(const std::string& readme, const std::string& line) {
 // (with the output and figures the README shows for it); the README and
 // the table above name the same lines, every tool has one, and each tool
 // run bare prints its usage and exits 2 (127 would be a shell that cannot
-// find it).
+// find it), and with --help or -h prints it to stdout and exits 0.
 TEST(Tools, EveryCommandLineTheReadmeWritesRuns) {
   const std::string repo =
       std::filesystem::canonical(HAIRL_MODEL_DIR).parent_path().string();
@@ -160,6 +160,14 @@ TEST(Tools, EveryCommandLineTheReadmeWritesRuns) {
     EXPECT_TRUE(WIFEXITED(bare.status)) << tool << ": " << bare.output;
     EXPECT_EQ(WEXITSTATUS(bare.status), 2) << tool << ": " << bare.output;
     EXPECT_NE(bare.output.find("usage"), std::string::npos) << bare.output;
+    // Asked for (stdout alone), the same usage and exit 0.
+    for (const char* flag : {" --help", " -h"}) {
+      const test::CommandResult help =
+          test::run_command(tool + flag + " 2>/dev/null");
+      EXPECT_TRUE(WIFEXITED(help.status)) << tool << flag;
+      EXPECT_EQ(WEXITSTATUS(help.status), 0) << tool << flag;
+      EXPECT_EQ(help.output, bare.output) << tool << flag;
+    }
   }
 
   const std::string tmp = testing::TempDir() + "/readme_commands";
