@@ -1,0 +1,15 @@
+task: hopper_heavy_torso
+algo: ppo
+seed: 1
+iterations: 750
+env_steps: 3072000
+seconds: 1021.236376
+demo_steps: 0
+demo_return: nan
+best_eval_return: 1063.676016
+final_episodes: 20
+final_mean: 1060.288034
+final_std: 0.8545938226
+final_min: 1058.736763
+final_max: 1061.596281
+policy: /work/main/bench/results/transfer/hopper_heavy_torso_ppo_from_airl_shaped_s1/policy.pt
