@@ -151,7 +151,10 @@ bc_pretrain_epochs: 20    # behaviour-cloning epochs before adversarial training
 # first). A warm-started policy acts like the expert from its first rollout,
 # so the discriminator never sees what a fresh policy does (on Hopper it
 # stands) and its reward can pay that above the expert's gait; delayed, the
-# discriminator has seen it before the cloned policy moves on.
+# discriminator has seen it before the cloned policy moves on. Measured at
+# 150 on Hopper (bench/results/README.md, "The learned reward as a
+# product"): the policies hopped once cloned (seed 1: 3,281.8), but the
+# reward forgot the standing and PPO from scratch on it stood.
 bc_pretrain_after: 0
 # Behaviour-cloning epochs over the demos after every PPO update of an
 # adversarial algo (the low level's means and the high level, on the

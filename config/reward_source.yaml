@@ -11,6 +11,8 @@ hopper:
   # stands first (d pays for staying up), the discriminator learns that
   # posture is not the expert's, and then the policy hops: seed 0's shaped
   # g pays the demos 0.16 a step and standing 0.094 (warm-started: 0.431
-  # and 0.508), and PPO on it hops in hopper_heavy_torso (3,222 by iteration
-  # 230; bench/results/README.md, "The learned reward as a product").
+  # and 0.508), and PPO on it hops in hopper_heavy_torso (3,299.6 after 750
+  # iterations). Seed 1's policy never left standing, and PPO on its g hops
+  # there too (3,605.0; bench/results/README.md, "The learned reward as a
+  # product"): the reward needs the standing seen, the policy does not.
   bc_pretrain_epochs: 0
