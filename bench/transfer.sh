@@ -132,30 +132,37 @@ truth_run() {
   echo "done $name: $stats (mean, std, min, max; its best checkpoint $(result_value "$d" eval_mean))"
 }
 # Step 6: what reward run TASK_SOURCE_sSEED's reward pays the demos and a
-# robot that stands.
+# robot that stands. A report only: a failure is logged, not fatal. A row
+# once written stays (a standing bag added later does not fill it in).
 reward_row() {
   local task=$1 from=$2 seed=$3 d="$out/$1_$2_s$3"
   local standing="$repo/bench/results/transfer_demos/${task}_standing.bag"
   [ -f "$d/result.yaml" ] || return 0
   grep -q "^$task,$from,$seed," "$rewards_csv" && return 0
   local demos standing_stats=","
-  demos=$(learned_stats "$d" "$(demos_of "$task")")
-  [ -f "$standing" ] && standing_stats=$(learned_stats "$d" "$standing" | cut -d, -f1,2)
+  demos=$(learned_stats "$d" "$(demos_of "$task")") ||
+    { echo "reward of $(basename "$d"): hairl_reward eval failed on its demos" >&2; return 0; }
+  if [ -f "$standing" ]; then
+    standing_stats=$(learned_stats "$d" "$standing" | cut -d, -f1,2) ||
+      { echo "reward of $(basename "$d"): hairl_reward eval failed on $standing" >&2; return 0; }
+  fi
   echo "$task,$from,$seed,$demos,$standing_stats" >> "$rewards_csv"
   echo "reward of $(basename "$d"): demos, rank correlation, standing: $demos,$standing_stats"
 }
 # "episodes,mean learned return,rank correlation" of RUN's reward.pt on BAG
-# (options decoded by the run's policy).
+# (options decoded by the run's policy.pt; the correlation empty where
+# hairl_reward eval gives none).
 learned_stats() {
-  # hairl_reward eval: a line "BAG#K LENGTH LEARNED TRUE" per episode, then
-  # "... rank correlation of learned and true returns: R".
-  "$learned" eval "$1/reward.pt" "$2" --policy "$1/policy.pt" |
-    awk '$1 ~ /#[0-9]+$/ { sum += $3; n++ } /rank correlation/ { r = $NF }
-         END { printf "%d,%.1f,%s", n, sum / n, r }'
+  # hairl_reward eval: a line "BAG#ID[@K] LENGTH LEARNED TRUE" per episode,
+  # then "... rank correlation of learned and true returns: R".
+  "$learned" eval "$1/reward.pt" "$2" |
+    awk '$1 ~ /#[0-9]+(@[0-9]+)?$/ { sum += $3; n++ }
+         /rank correlation of learned and true returns:/ { r = $NF }
+         END { if (n == 0) exit 1; printf "%d,%.1f,%s", n, sum / n, r }'
 }
 # The job lines given, PARALLEL at once.
 run_jobs() { printf '%s\n' "$@" | xargs -P "${PARALLEL:-2}" -L 1 bash -c '"$@"' _; }
-export -f resumable_run result_value reward_run use_run policy_row reward_row learned_stats evaluation_stats truth_run
+export -f resumable_run result_value reward_run use_run policy_row evaluation_stats truth_run
 
 tasks=${TASKS:-hopper antgoal}
 for task in $tasks; do

@@ -146,7 +146,7 @@ bc_lr: 1.0e-3
 # Hopper seed 0 fell into a trap of its own (training returns ~1,500 from
 # iteration 600, against the default's ~3,100).
 bc_pretrain_fits_std: true
-bc_pretrain_epochs: 20    # behaviour-cloning epochs before adversarial training (EM for options: 10 rounds labelling by the nearest option mean, as k-means, then Viterbi); 0: none, as the paper. Measured on Hopper seed 1: without, stuck standing (~1,040) for 220 iterations; with 20, 2,604 at iteration 20 and 2,872 at 220
+bc_pretrain_epochs: 20    # behaviour-cloning epochs of the warm start, before adversarial training unless bc_pretrain_after (EM for options: 10 rounds labelling by the nearest option mean, as k-means, then Viterbi); 0: none, as the paper. Measured on Hopper seed 1: without, stuck standing (~1,040) for 220 iterations; with 20, 2,604 at iteration 20 and 2,872 at 220
 # Iterations of adversarial training before that warm start (0: it comes
 # first). A warm-started policy acts like the expert from its first rollout,
 # so the discriminator never sees what a fresh policy does (on Hopper it

@@ -215,7 +215,10 @@ void Trainer::set_iterations(int iterations) {
         s_->files.folder + "' has done " + std::to_string(s_->iteration) +
         "; expected at least that many (and at least 1)");
   }
-  s_->config.iterations = iterations;
+  TrainerConfig changed = s_->config;
+  changed.iterations = iterations;
+  changed.validate();  // a warm start still to come must fit in the budget
+  s_->config = changed;
   write_file_atomically(s_->files.config, trainer_config_to_yaml(s_->config));
 }
 
@@ -278,8 +281,9 @@ void Trainer::State::clone_demos(BehaviourCloning& cloner, int epochs,
 void Trainer::State::warm_start(TrainerProgress& p) {
   policy()->update_normalizer(demos.observations);
   BehaviourCloning cloner(policy(), config.bc_lr, config.bc_minibatch);
-  // Before the posterior has seen a rollout only Viterbi can label; the
-  // first rounds label k-means-like, so that the options split.
+  // Viterbi labels (a warm start before the first rollout has no trained
+  // posterior to sample), the first rounds k-means-like, so that the
+  // options split.
   for (int e = 0; e < config.bc_pretrain_epochs; ++e) {
     clone_demos(cloner, 1,
                 e < kNearestMeanRounds ? DemoLabeling::kNearestMean
@@ -331,9 +335,9 @@ TrainerProgress Trainer::iterate() {
       static_cast<double>(s.iteration) / s.config.iterations;
   const PpoConfig& ppo = s.config.ppo;
   Policy& policy = s.policy();
-  if (s.iteration > 0 && s.warm_start_due(s.iteration)) s.warm_start(p);
   policy->set_log_std_max(s.config.policy.log_std_max -
                           s.config.log_std_max_drop * progress);
+  if (s.iteration > 0 && s.warm_start_due(s.iteration)) s.warm_start(p);
   if (s.algo.imitation == Imitation::kBc) {
     // Behaviour cloning; the first rounds label by the nearest option mean
     // (see estep.h).
@@ -393,7 +397,7 @@ TrainerProgress Trainer::iterate() {
             rollout.steps);
       }
       p.ppo = s.run->ppo->update(rollout, rewards, progress, s.generator);
-      p.time_ppo = seconds_since(phase);
+      p.time_ppo += seconds_since(phase);  // after a delayed warm start's
     });
     if (s.cloning) {
       // Means only: AIRL's -log pi reward sets the std.

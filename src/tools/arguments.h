@@ -40,11 +40,16 @@ inline bool asks_for_help(int argc, char** argv) {
   return false;
 }
 
-// A tool's usage, and the exit status to return: asked for, on stdout with
-// 0; otherwise (a command line the tool cannot run) on stderr with 2.
-inline int print_usage(const char* usage, bool asked) {
-  std::fputs(usage, asked ? stdout : stderr);
-  return asked ? 0 : 2;
+// The usage asked for: on stdout, and the exit status 0.
+inline int show_usage(const char* usage) {
+  std::fputs(usage, stdout);
+  return 0;
+}
+
+// A command line the tool cannot run: the usage on stderr, exit status 2.
+inline int refuse_with_usage(const char* usage) {
+  std::fputs(usage, stderr);
+  return 2;
 }
 
 }  // namespace hairl

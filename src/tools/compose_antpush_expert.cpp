@@ -14,11 +14,12 @@
 
 namespace {
 constexpr char kUsage[] = "usage: compose_antpush_expert SKILL.pt OUTPUT.pt\n";
+int usage() { return hairl::refuse_with_usage(kUsage); }
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (hairl::asks_for_help(argc, argv)) return hairl::print_usage(kUsage, true);
-  if (argc != 3) return hairl::print_usage(kUsage, false);
+  if (hairl::asks_for_help(argc, argv)) return hairl::show_usage(kUsage);
+  if (argc != 3) return usage();
   try {
     hairl::PolicyCheckpoint skill = hairl::load_policy(argv[1]);
     if (skill.task != "antgoal") {

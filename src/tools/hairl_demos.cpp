@@ -18,12 +18,12 @@
 namespace {
 constexpr char kUsage[] =
     "usage: hairl_demos info BAG... [--task NAME] [--csv FILE]\n";
-int usage() { return hairl::print_usage(kUsage, false); }
+int usage() { return hairl::refuse_with_usage(kUsage); }
 }  // namespace
 
 int main(int argc, char** argv) {
   if (hairl::asks_for_help(argc, argv)) {
-    return hairl::print_usage(kUsage, true);
+    return hairl::show_usage(kUsage);
   }
   if (argc < 3 || std::string(argv[1]) != "info") return usage();
   std::vector<std::string> bags;

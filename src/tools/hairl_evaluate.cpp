@@ -23,12 +23,12 @@ constexpr char kUsage[] =
     "usage: hairl_evaluate POLICY.pt [--episodes N] [--seed N] "
     "[--sampled | --sampled-options] [--bag OUT.bag] [--task T] "
     "[--models DIR]\n";
-int usage() { return hairl::print_usage(kUsage, false); }
+int usage() { return hairl::refuse_with_usage(kUsage); }
 }  // namespace
 
 int main(int argc, char** argv) {
   if (hairl::asks_for_help(argc, argv)) {
-    return hairl::print_usage(kUsage, true);
+    return hairl::show_usage(kUsage);
   }
   if (argc < 2) return usage();
   const std::string path = argv[1];

@@ -25,7 +25,7 @@ constexpr char kUsage[] =
     "usage: hairl_import INPUT.torch OUTPUT.bag [--task NAME] "
     "[--models DIR] [--force]\n"
     "  (an existing OUTPUT.bag is kept unless --force)\n";
-int usage() { return hairl::print_usage(kUsage, false); }
+int usage() { return hairl::refuse_with_usage(kUsage); }
 
 // The task whose observation and action sizes these are.
 std::string guess_task(int64_t obs, int64_t act, const std::string& models) {
@@ -44,7 +44,7 @@ std::string guess_task(int64_t obs, int64_t act, const std::string& models) {
 
 int main(int argc, char** argv) {
   if (hairl::asks_for_help(argc, argv)) {
-    return hairl::print_usage(kUsage, true);
+    return hairl::show_usage(kUsage);
   }
   if (argc < 3) return usage();
   const std::string input = argv[1], output = argv[2];

@@ -36,7 +36,7 @@ constexpr char kUsage[] =
     "       hairl_render DEMOS.bag OUT.mp4 [--episodes N] "
     "[--size WxH] [--camera track|top|NAME] [--frames DIR] "
     "[--models DIR]\n";
-int usage() { return hairl::print_usage(kUsage, false); }
+int usage() { return hairl::refuse_with_usage(kUsage); }
 
 // The bag's first `episodes` episodes, their poses set by joint-state name.
 hairl::EpisodeFilm bag_film(const hairl::BagPoses& poses, const mjModel& model,
@@ -67,7 +67,7 @@ hairl::EpisodeFilm bag_film(const hairl::BagPoses& poses, const mjModel& model,
 
 int main(int argc, char** argv) {
   if (hairl::asks_for_help(argc, argv)) {
-    return hairl::print_usage(kUsage, true);
+    return hairl::show_usage(kUsage);
   }
   if (argc < 3) return usage();
   const std::string source = argv[1], mp4 = argv[2];

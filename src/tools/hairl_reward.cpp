@@ -27,7 +27,7 @@ constexpr char kUsage[] =
     "usage: hairl_reward info REWARD.pt\n"
     "       hairl_reward eval REWARD.pt BAG [BAG...] "
     "[--policy POLICY.pt] [--models DIR]\n";
-int usage() { return hairl::print_usage(kUsage, false); }
+int usage() { return hairl::refuse_with_usage(kUsage); }
 
 void info(const std::string& path) {
   const hairl::LearnedReward reward(hairl::load_reward(path));
@@ -142,7 +142,7 @@ int eval(const std::string& path, const std::vector<std::string>& bags,
 
 int main(int argc, char** argv) {
   if (hairl::asks_for_help(argc, argv)) {
-    return hairl::print_usage(kUsage, true);
+    return hairl::show_usage(kUsage);
   }
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() < 2) return usage();

@@ -36,7 +36,7 @@ constexpr char kUsage[] =
     "ppo|option_ppo --reward REWARD.pt [...]\n"
     "       hairl_train --resume OUTPUT_DIR [--iterations N] "
     "[--models DIR]\n";
-int usage() { return hairl::print_usage(kUsage, false); }
+int usage() { return hairl::refuse_with_usage(kUsage); }
 
 void print(const hairl::TrainerProgress& p) {
   std::printf("%s\n", hairl::progress_line(p).c_str());
@@ -46,7 +46,7 @@ void print(const hairl::TrainerProgress& p) {
 
 int main(int argc, char** argv) {
   if (hairl::asks_for_help(argc, argv)) {
-    return hairl::print_usage(kUsage, true);
+    return hairl::show_usage(kUsage);
   }
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {

@@ -19,12 +19,12 @@ namespace {
 constexpr char kUsage[] =
     "usage: train_expert CONFIG.yaml OUTPUT_DIR [--models DIR] "
     "[--seed N] [--steps N] [--threads N|auto]\n";
-int usage() { return hairl::print_usage(kUsage, false); }
+int usage() { return hairl::refuse_with_usage(kUsage); }
 }  // namespace
 
 int main(int argc, char** argv) {
   if (hairl::asks_for_help(argc, argv)) {
-    return hairl::print_usage(kUsage, true);
+    return hairl::show_usage(kUsage);
   }
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {

@@ -14,7 +14,7 @@
 #include "hairl/ros/params.h"
 
 namespace {
-constexpr const char* kUsage =
+constexpr char kUsage[] =
     "usage: rosrun hairl watch_episodes [_episodes:=N] [_timeout:=SECONDS]\n"
     "  prints each whole episode seen on 'observation' (length, return, how\n"
     "  it ended, the options on 'action') and exits after N of them\n"
@@ -23,7 +23,7 @@ constexpr const char* kUsage =
 
 int main(int argc, char** argv) {
   if (hairl::asks_for_help(argc, argv)) {
-    return hairl::print_usage(kUsage, true);
+    return hairl::show_usage(kUsage);
   }
   ros::init(argc, argv, "watch_episodes", ros::init_options::AnonymousName);
   ros::NodeHandle nh, pnh("~");

@@ -112,7 +112,8 @@ struct TrainerConfig {
   int bc_epochs = 10;
   int bc_minibatch = 256;
   double bc_lr = 1e-3;
-  // Behaviour-cloning epochs before adversarial training (a warm start).
+  // Behaviour-cloning epochs of the warm start (before adversarial training,
+  // or after bc_pretrain_after iterations of it).
   int bc_pretrain_epochs = 20;
   // Iterations of adversarial training before the warm start (0: it comes
   // first), so that the discriminator has seen the fresh policy's behaviour.

@@ -144,6 +144,9 @@ TEST(Trainer, ADelayedWarmStartClonesTheDemosAfterItsIterations) {
   config.bc_pretrain_epochs = 300;
   config.bc_pretrain_after = 2;
   Trainer trainer(config, demos, HAIRL_MODEL_DIR, fresh_dir("warm_later"));
+  // A budget that would end before it is refused.
+  EXPECT_THROW(trainer.set_iterations(config.bc_pretrain_after),
+               std::invalid_argument);
   const auto mean_log_std = [&] {
     torch::NoGradGuard no_grad;
     Policy policy = trainer.policy();
