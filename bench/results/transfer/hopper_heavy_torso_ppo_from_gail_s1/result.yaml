@@ -1,0 +1,15 @@
+task: hopper_heavy_torso
+algo: ppo
+seed: 1
+iterations: 750
+env_steps: 3072000
+seconds: 758.5997694
+demo_steps: 0
+demo_return: nan
+best_eval_return: 3280.498844
+final_episodes: 20
+final_mean: 3256.673763
+final_std: 2.513862215
+final_min: 3252.493188
+final_max: 3261.796194
+policy: /work/main/bench/results/transfer/hopper_heavy_torso_ppo_from_gail_s1/policy.pt
