@@ -1,0 +1,15 @@
+task: hopper
+algo: airl
+seed: 2
+iterations: 600
+env_steps: 2457600
+seconds: 1386.496523
+demo_steps: 1000
+demo_return: 3591.253876
+best_eval_return: 3178.675003
+final_episodes: 20
+final_mean: 3112.419031
+final_std: 16.96322343
+final_min: 3082.408489
+final_max: 3144.452688
+policy: /work/main/bench/results/transfer/hopper_airl_shaped_s2/policy.pt

@@ -1,0 +1,15 @@
+task: hopper
+algo: gail
+seed: 2
+iterations: 600
+env_steps: 2457600
+seconds: 1298.306947
+demo_steps: 1000
+demo_return: 3591.253876
+best_eval_return: 2882.536275
+final_episodes: 20
+final_mean: 2880.696732
+final_std: 7.828200712
+final_min: 2862.094726
+final_max: 2892.549543
+policy: /work/main/bench/results/transfer/hopper_gail_s2/policy.pt
