@@ -1,0 +1,11 @@
+task: hopper_heavy_torso
+seed: 1
+env_steps: 3072000
+seconds: 918.9101226
+steps_per_second: 3343.090825
+checkpoint: /work/main/bench/results/transfer/hopper_heavy_torso_true_reward_s1/expert.pt
+eval_episodes: 10
+eval_mean: 3587.854797
+eval_std: 10.6716784
+eval_min: 3577.12573
+eval_max: 3613.21521
