@@ -63,9 +63,9 @@ mkdir -p "$out"
 [ -f "$rewards_csv" ] || echo "task,reward_from,seed,demo_episodes,demo_learned_return,rank_correlation,standing_episodes,standing_learned_return" > "$rewards_csv"
 tool="${HAIRL_TRAIN:-$ws/devel/bin/hairl_train}"
 evaluate="$(dirname "$tool")/hairl_evaluate"
-learned="$(dirname "$tool")/hairl_reward"
+hairl_reward="$(dirname "$tool")/hairl_reward"
 train_expert="${HAIRL_TRAIN_EXPERT:-$ws/devel/lib/hairl/train_expert}"
-export out csv rewards_csv tool evaluate learned train_expert repo
+export out csv tool evaluate train_expert repo
 
 # Per task: its changed variant and demos (demo steps and imitation budget:
 # config/hairl.yaml's, with its task sections).
@@ -155,7 +155,7 @@ reward_row() {
 learned_stats() {
   # hairl_reward eval: a line "BAG#ID[@K] LENGTH LEARNED TRUE" per episode,
   # then "... rank correlation of learned and true returns: R".
-  "$learned" eval "$1/reward.pt" "$2" |
+  "$hairl_reward" eval "$1/reward.pt" "$2" |
     awk '$1 ~ /#[0-9]+(@[0-9]+)?$/ { sum += $3; n++ }
          /rank correlation of learned and true returns:/ { r = $NF }
          END { if (n == 0) exit 1; printf "%d,%.1f,%s", n, sum / n, r }'

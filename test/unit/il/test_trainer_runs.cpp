@@ -28,21 +28,21 @@ using test::metrics_without_times;
 // checkpoint it resumes from.
 TEST(Trainer, ResumesAKilledRunToTheSameResult) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
-  enum class Variant { kUnshaped, kShaped, kLaterWarmStart };
-  for (const Variant variant :
-       {Variant::kUnshaped, Variant::kShaped, Variant::kLaterWarmStart}) {
-    const bool shaped = variant == Variant::kShaped;
-    const std::string name = variant == Variant::kShaped ? "_shaped"
-                             : variant == Variant::kLaterWarmStart
-                                 ? "_warm_later"
-                                 : "";
+  struct Variant {
+    std::string name;
+    bool shaped;
+    int warm_start_epochs;  // after 2 iterations: the resumed part's first
+  };
+  for (const Variant& variant :
+       {Variant{"", false, 0}, Variant{"_shaped", true, 0},
+        Variant{"_warm_later", false, 3}}) {
+    const bool shaped = variant.shaped;
+    const std::string& name = variant.name;
     SCOPED_TRACE("variant" + name);
     TrainerConfig config = tiny_config("hairl");
     config.discriminator.shaped = shaped;
-    if (variant == Variant::kLaterWarmStart) {
-      config.bc_pretrain_epochs = 3;
-      config.bc_pretrain_after = 2;  // the resumed part's first iteration
-    }
+    config.bc_pretrain_epochs = variant.warm_start_epochs;
+    config.bc_pretrain_after = 2;
     const std::string whole = fresh_dir("whole" + name),
                       killed = fresh_dir("killed" + name);
     std::atomic<bool> stop{false};
