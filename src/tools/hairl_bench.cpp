@@ -14,6 +14,10 @@
 
 namespace {
 
+constexpr char kUsage[] =
+    "usage: hairl_bench MODEL_DIR [--task NAME] [--steps N] "
+    "[--raw-rate-file FILE]\n";
+
 using hairl::Clock;
 using hairl::seconds_since;
 
@@ -68,12 +72,8 @@ double time_raw(const mjModel* m, mjData* d, const Recording& rec,
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr,
-                 "usage: hairl_bench MODEL_DIR [--task NAME] [--steps N] "
-                 "[--raw-rate-file FILE]\n");
-    return 2;
-  }
+  if (hairl::asks_for_help(argc, argv)) return hairl::show_usage(kUsage);
+  if (argc < 2 || argc % 2 != 0) return hairl::refuse_with_usage(kUsage);
   std::string model_dir = argv[1], task_name = "hopper", rate_file;
   int steps = 20000;
   for (int i = 2; i + 1 < argc; i += 2) {

@@ -10,7 +10,12 @@
 #include "hairl/core/stopwatch.h"
 #include "hairl/ros/demo_bag.h"
 
+namespace {
+constexpr char kUsage[] = "usage: hairl_bench_demos [--steps N] [--bag PATH]\n";
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (hairl::asks_for_help(argc, argv)) return hairl::show_usage(kUsage);
   int64_t steps = 1000000;
   std::string bag =
       (std::filesystem::temp_directory_path() /
@@ -28,11 +33,8 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("unknown option " + flag);
       }
     } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr,
-                   "hairl_bench_demos: %s\nusage: hairl_bench_demos [--steps "
-                   "N] [--bag PATH]\n",
-                   e.what());
-      return 2;
+      std::fprintf(stderr, "hairl_bench_demos: %s\n", e.what());
+      return hairl::refuse_with_usage(kUsage);
     }
   }
   const int length = 1000;

@@ -14,13 +14,15 @@
 #include "hairl/il/trainer.h"
 #include "hairl/sim/env.h"
 
+namespace {
+constexpr char kUsage[] =
+    "usage: hairl_bench_options CONFIG.yaml OUTPUT_DIR [--seed N] "
+    "[--iterations N] [--episodes N]\n";
+}  // namespace
+
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(stderr,
-                 "usage: hairl_bench_options CONFIG.yaml OUTPUT_DIR [--seed N] "
-                 "[--iterations N] [--episodes N]\n");
-    return 2;
-  }
+  if (hairl::asks_for_help(argc, argv)) return hairl::show_usage(kUsage);
+  if (argc < 3 || argc % 2 == 0) return hairl::refuse_with_usage(kUsage);
   try {
     hairl::TrainerConfig config =
         hairl::read_trainer_config(hairl::Config::from_file(argv[1]));

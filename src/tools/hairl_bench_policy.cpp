@@ -17,6 +17,8 @@
 #include "hairl/rl/policy_runner.h"
 
 namespace {
+
+constexpr char kUsage[] = "usage: hairl_bench_policy [--calls N]\n";
 double median_latency_us(hairl::PolicyRunner& runner, int calls) {
   Eigen::VectorXd obs = Eigen::VectorXd::Random(runner.observation_size());
   for (int i = 0; i < 200; ++i) runner.act(obs);  // warm up
@@ -36,6 +38,7 @@ double median_latency_us(hairl::PolicyRunner& runner, int calls) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (hairl::asks_for_help(argc, argv)) return hairl::show_usage(kUsage);
   int calls = 20000;
   if (argc == 3 && std::string(argv[1]) == "--calls") {
     try {
@@ -45,8 +48,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   } else if (argc != 1) {
-    std::fprintf(stderr, "usage: hairl_bench_policy [--calls N]\n");
-    return 2;
+    return hairl::refuse_with_usage(kUsage);
   }
   hairl::set_compute_threads(1);
   const std::string dir = std::filesystem::temp_directory_path() /

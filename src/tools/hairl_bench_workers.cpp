@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "arguments.h"
 #include "hairl/core/config.h"
 #include "hairl/core/stopwatch.h"
 #include "hairl/il/trainer_config.h"
@@ -20,17 +21,16 @@
 #include "hairl/sim/task.h"
 
 namespace {
+
+constexpr char kUsage[] =
+    "usage: hairl_bench_workers CONFIG.yaml MODELS_DIR [TASK...]\n";
 using hairl::Clock;
 using hairl::seconds_since;
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(
-        stderr,
-        "usage: hairl_bench_workers CONFIG.yaml MODELS_DIR [TASK...]\n");
-    return 2;
-  }
+  if (hairl::asks_for_help(argc, argv)) return hairl::show_usage(kUsage);
+  if (argc < 3) return hairl::refuse_with_usage(kUsage);
   std::vector<std::string> tasks(argv + 3, argv + argc);
   if (tasks.empty()) tasks = {"hopper", "antpush"};
   hairl::set_compute_threads(1);

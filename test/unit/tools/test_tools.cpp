@@ -204,6 +204,35 @@ TEST(Tools, EveryCommandLineTheReadmeWritesRuns) {
 
 // TrainProgress.msg is generated from the record's one definition
 // (il/progress.h); an edit of either alone fails here.
+// The benchmark tools (rosrun only; bare, some of them run a benchmark)
+// print their usage for --help or -h, exit 0, and refuse a flag without
+// its value with the same usage on stderr and exit 2.
+TEST(Tools, TheBenchToolsShowTheirUsage) {
+  for (const char* tool :
+       {"hairl_bench", "hairl_bench_demos", "hairl_bench_options",
+        "hairl_bench_policy", "hairl_bench_workers"}) {
+    const std::string run = std::string("rosrun hairl ") + tool;
+    const test::CommandResult help = test::run_command(run + " --help");
+    EXPECT_TRUE(WIFEXITED(help.status)) << tool;
+    EXPECT_EQ(WEXITSTATUS(help.status), 0) << tool << ": " << help.output;
+    EXPECT_EQ(help.output.rfind(std::string("usage: ") + tool + " ", 0), 0u)
+        << help.output;
+    const test::CommandResult short_flag = test::run_command(run + " -h");
+    EXPECT_EQ(short_flag.output, help.output) << tool;
+  }
+  // A trailing flag without its value: refused, not dropped.
+  for (const char* line :
+       {"hairl_bench models --steps", "hairl_bench_demos --steps",
+        "hairl_bench_options config.yaml out --seed",
+        "hairl_bench_policy --calls"}) {
+    const test::CommandResult r = test::run_command(
+        std::string("rosrun hairl ") + line + " 2>&1 >/dev/null");
+    EXPECT_TRUE(WIFEXITED(r.status)) << line;
+    EXPECT_EQ(WEXITSTATUS(r.status), 2) << line << ": " << r.output;
+    EXPECT_NE(r.output.find("usage: "), std::string::npos) << line;
+  }
+}
+
 TEST(Tools, TrainProgressMsgIsTheRecordsDefinition) {
   const test::CommandResult check =
       test::run_command("python3 " HAIRL_MODEL_DIR
