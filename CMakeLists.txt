@@ -75,6 +75,7 @@ add_library(hairl_learning
   src/il/adversarial_reward.cpp
   src/il/behaviour_cloning.cpp
   src/il/demo_batch.cpp
+  src/il/discriminator_replay.cpp
   src/il/estep.cpp
   src/il/label_agreement.cpp
   src/il/learned_reward.cpp
@@ -320,6 +321,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/il/test_progress.cpp
     test/unit/il/test_learned_reward.cpp
     test/unit/il/test_successors.cpp
+    test/unit/il/test_discriminator_replay.cpp
     test/unit/il/test_estep.cpp
     test/unit/il/test_trainer_config.cpp
     test/unit/il/test_trainer.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "hairl/il/demo_batch.h"
+#include "hairl/il/discriminator_replay.h"
 #include "hairl/il/learned_reward.h"
 #include "hairl/il/successors.h"
 #include "hairl/nn/optimizer_state.h"
@@ -51,6 +52,11 @@ AdversarialReward::AdversarialReward(const TrainerConfig& config, Policy policy,
       discriminator_->parameters(),
       torch::optim::AdamOptions(config.discriminator_lr)
           .weight_decay(config.discriminator_weight_decay));
+  if (config.discriminator_replay > 0) {
+    replay_ = std::make_unique<DiscriminatorReplay>(config.discriminator_replay,
+                                                    policy_->observation_size(),
+                                                    policy_->action_size());
+  }
 }
 
 AdversarialReward::~AdversarialReward() = default;
@@ -76,17 +82,46 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
   {
     torch::NoGradGuard no_grad;
     demo_term =
-        demo_policy_term(demo_normalized, demo_prev, labels, demo_actions);
+        evaluated_policy_term(demo_normalized, demo_prev, labels, demo_actions);
     policy_term = rollout_policy_term(rollout, policy_actions);
+  }
+  // The policy's side of the training samples: the rollout's, then the
+  // replay's (normalised now, as the demos are).
+  torch::Tensor train_observations = rollout.observations;
+  Successors train_successor = policy_successor;
+  torch::Tensor train_prev = rollout.prev_options;
+  torch::Tensor train_options = rollout.options;
+  torch::Tensor train_actions = policy_actions;
+  torch::Tensor train_term = policy_term;
+  if (replay_) {
+    const ReplaySamples old =
+        replay_->draw(rollout.observations.size(0), generator);
+    const torch::Tensor normalized = policy_->normalize(old.raw_observations);
+    train_observations = torch::cat({train_observations, normalized});
+    if (shaped) {
+      train_successor = {torch::cat({train_successor.observations,
+                                     policy_->normalize(old.raw_successors)}),
+                         torch::cat({train_successor.ended, old.ended})};
+    }
+    train_prev = torch::cat({train_prev, old.prev_options});
+    train_options = torch::cat({train_options, old.options});
+    train_actions = torch::cat({train_actions, old.actions});
+    if (train_term.defined()) {
+      torch::NoGradGuard no_grad;
+      train_term = torch::cat(
+          {train_term, evaluated_policy_term(normalized, old.prev_options,
+                                             old.options, old.actions)});
+    }
+    replay_->offer(rollout, policy_actions, generator);
   }
   const auto rows_of = [](const torch::Tensor& term, const torch::Tensor& i) {
     return term.defined() ? term.index_select(0, i) : term;
   };
-  const int64_t policy_rows = rollout.observations.size(0);
+  const int64_t policy_rows = train_observations.size(0);
   const int64_t demo_rows = demo_normalized.size(0);
   // Absorbing states weigh as often as terminations occur per step.
   const double policy_absorbing =
-      rollout.terminated.sum().item<double>() / policy_rows;
+      rollout.terminated.sum().item<double>() / rollout.observations.size(0);
   const double demo_absorbing =
       static_cast<double>(demos.terminations()) / demo_rows;
   // The shares of this update's samples, expert and policy, that D tells
@@ -169,15 +204,14 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
       const torch::Tensor expert_f =
           f(expert_obs, expert_next, demo_prev.index_select(0, ei),
             labels.index_select(0, ei), expert_act);
-      const torch::Tensor policy_f = f(rollout.observations.index_select(0, pi),
-                                       policy_successor.select(pi),
-                                       rollout.prev_options.index_select(0, pi),
-                                       rollout.options.index_select(0, pi),
-                                       policy_actions.index_select(0, pi));
+      const torch::Tensor policy_f =
+          f(train_observations.index_select(0, pi), train_successor.select(pi),
+            train_prev.index_select(0, pi), train_options.index_select(0, pi),
+            train_actions.index_select(0, pi));
       const torch::Tensor expert_logit =
           logit_of(expert_f, rows_of(demo_term, ei));
       const torch::Tensor policy_logit =
-          logit_of(policy_f, rows_of(policy_term, pi));
+          logit_of(policy_f, rows_of(train_term, pi));
       torch::Tensor loss =
           -log_d(expert_logit).mean() - log_one_minus_d(policy_logit).mean();
       if (config_.absorbing) {
@@ -273,6 +307,7 @@ void AdversarialReward::save(torch::serialize::OutputArchive& archive) const {
   discriminator_->save(module);
   archive.write("discriminator", module);
   save_optimizer(archive, "discriminator_optimizer", *optimizer_);
+  if (replay_) replay_->save(archive);
 }
 
 void AdversarialReward::load(torch::serialize::InputArchive& archive) {
@@ -280,13 +315,13 @@ void AdversarialReward::load(torch::serialize::InputArchive& archive) {
   archive.read("discriminator", module);
   discriminator_->load(module);
   load_optimizer(archive, "discriminator_optimizer", *optimizer_);
+  if (replay_) replay_->load(archive);
   discriminator_->eval();
 }
 
-torch::Tensor AirlReward::demo_policy_term(const torch::Tensor& normalized,
-                                           const torch::Tensor& prev,
-                                           const torch::Tensor& labels,
-                                           const torch::Tensor& actions) const {
+torch::Tensor AirlReward::evaluated_policy_term(
+    const torch::Tensor& normalized, const torch::Tensor& prev,
+    const torch::Tensor& labels, const torch::Tensor& actions) const {
   const PolicyEvaluation ev =
       hairl::evaluate(*policy_, normalized, prev, labels, actions);
   return log_pi_term(ev.log_prob_high, ev.log_prob_low, normalized, labels,

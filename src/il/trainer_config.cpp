@@ -123,6 +123,9 @@ void TrainerConfig::validate() const {
               std::to_string(discriminator_min_epochs) + "; expected 0 to " +
               "discriminator_epochs (" + std::to_string(discriminator_epochs) +
               ")");
+  require(discriminator_replay >= 0,
+          "discriminator_replay is " + std::to_string(discriminator_replay) +
+              "; expected 0 (none) or the samples to keep");
   require(discriminator_lr > 0 && posterior_lr > 0 && bc_lr > 0,
           "learning rates must be positive");
   require(discriminator_weight_decay >= 0 && gradient_penalty >= 0,

@@ -25,6 +25,7 @@ class Adam;
 namespace hairl {
 
 class ControlLimits;
+class DiscriminatorReplay;
 struct DemoBatch;
 struct Successors;
 
@@ -40,8 +41,11 @@ class AdversarialReward {
   virtual ~AdversarialReward();
 
   // One discriminator update: `demos` (observations normalised as
-  // `demo_normalized`, options `labels`) against `rollout`, in minibatches
-  // drawn from `generator`. Fills the discriminator's columns of `p`.
+  // `demo_normalized`, options `labels`) against `rollout` and, with
+  // discriminator_replay, as many samples of earlier rollouts, in
+  // minibatches drawn from `generator`; then offers the rollout to the
+  // replay. Fills the discriminator's columns of `p` (the policy's accuracy
+  // is the rollout's).
   void train(const Rollout& rollout, const DemoBatch& demos,
              const torch::Tensor& demo_normalized, const torch::Tensor& labels,
              at::Generator& generator, TrainerProgress& p);
@@ -59,16 +63,17 @@ class AdversarialReward {
                             uint64_t training_steps) const;
 
   std::vector<torch::Tensor> parameters() const;
-  // The discriminator and its optimiser, for a run's state.
+  // The discriminator, its optimiser and its replay, for a run's state.
   void save(torch::serialize::OutputArchive& archive) const;
   void load(torch::serialize::InputArchive& archive);
 
  protected:
   AdversarialReward(const TrainerConfig& config, Policy policy,
                     const ControlLimits& limits);
-  // What D's logit takes from f for the demos' samples and for the
-  // rollout's (`executed`: its actions clipped); undefined for none.
-  virtual torch::Tensor demo_policy_term(
+  // What D's logit takes from f for samples the rollout did not draw (the
+  // demos', the replay's: log pi evaluated now) and for the rollout's
+  // (`executed`: its actions clipped); undefined for none.
+  virtual torch::Tensor evaluated_policy_term(
       const torch::Tensor& normalized, const torch::Tensor& prev,
       const torch::Tensor& labels, const torch::Tensor& actions) const = 0;
   virtual torch::Tensor rollout_policy_term(
@@ -93,6 +98,7 @@ class AdversarialReward {
 
   Discriminator discriminator_{nullptr};
   std::unique_ptr<torch::optim::Adam> optimizer_;
+  std::unique_ptr<DiscriminatorReplay> replay_;  // null: discriminator_replay 0
 };
 
 // AIRL's: the logit f - (tau_H log pi_H + tau log pi_L), its reward the
@@ -105,10 +111,9 @@ class AirlReward : public AdversarialReward {
       : AdversarialReward(config, std::move(policy), limits) {}
 
  private:
-  torch::Tensor demo_policy_term(const torch::Tensor& normalized,
-                                 const torch::Tensor& prev,
-                                 const torch::Tensor& labels,
-                                 const torch::Tensor& actions) const override;
+  torch::Tensor evaluated_policy_term(
+      const torch::Tensor& normalized, const torch::Tensor& prev,
+      const torch::Tensor& labels, const torch::Tensor& actions) const override;
   torch::Tensor rollout_policy_term(
       const Rollout& rollout, const torch::Tensor& executed) const override;
   torch::Tensor reward_of(const torch::Tensor& logit) const override;
@@ -134,9 +139,10 @@ class GailReward : public AdversarialReward {
       : AdversarialReward(config, std::move(policy), limits) {}
 
  private:
-  torch::Tensor demo_policy_term(const torch::Tensor&, const torch::Tensor&,
-                                 const torch::Tensor&,
-                                 const torch::Tensor&) const override {
+  torch::Tensor evaluated_policy_term(const torch::Tensor&,
+                                      const torch::Tensor&,
+                                      const torch::Tensor&,
+                                      const torch::Tensor&) const override {
     return {};
   }
   torch::Tensor rollout_policy_term(const Rollout&,

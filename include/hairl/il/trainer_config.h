@@ -103,6 +103,10 @@ struct TrainerConfig {
   // Epochs every update runs whatever the accuracy (the gate above stops
   // only the later ones).
   int discriminator_min_epochs = 0;
+  // Policy samples of earlier updates kept for the later ones (a uniform
+  // sample of every rollout step so far; il/discriminator_replay.h); each
+  // update adds as many of them as its rollout has steps. 0: none.
+  int discriminator_replay = 0;
   int discriminator_minibatch = 256;
   double discriminator_lr = 1e-3;
   double discriminator_weight_decay = 3e-5;
@@ -172,6 +176,7 @@ struct TrainerConfig {
     v("discriminator_max_accuracy", discriminator_max_accuracy);
     v("discriminator_gate", discriminator_gate);
     v("discriminator_min_epochs", discriminator_min_epochs);
+    v("discriminator_replay", discriminator_replay);
     v("discriminator_minibatch", discriminator_minibatch);
     v("discriminator_lr", discriminator_lr);
     v("discriminator_weight_decay", discriminator_weight_decay);

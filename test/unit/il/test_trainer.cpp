@@ -263,6 +263,9 @@ TEST(Trainer, StopsTheDiscriminatorAtItsAccuracyBound) {
   config = TrainerConfig();
   config.discriminator_min_epochs = config.discriminator_epochs + 1;
   EXPECT_THROW(config.validate(), std::invalid_argument);
+  config = TrainerConfig();
+  config.discriminator_replay = -1;
+  EXPECT_THROW(config.validate(), std::invalid_argument);
 }
 
 // A policy with a tiny std gives its own actions a high log pi and the

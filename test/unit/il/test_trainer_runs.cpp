@@ -24,18 +24,21 @@ namespace {
 using test::metrics_without_times;
 
 // A run stopped between checkpoints resumes to the same result, shaped f
-// (its potential h in the state) or not, and with a warm start after the
-// checkpoint it resumes from.
+// (its potential h in the state) or not, with a warm start after the
+// checkpoint it resumes from, and with the discriminator's replay (in the
+// state, and past its capacity by the resumed update).
 TEST(Trainer, ResumesAKilledRunToTheSameResult) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
   struct Variant {
     std::string name;
     bool shaped;
     int warm_start_epochs;  // after 2 iterations: the resumed part's first
+    int replay;             // of the 126 steps each update offers
   };
   for (const Variant& variant :
-       {Variant{"", false, 0}, Variant{"_shaped", true, 0},
-        Variant{"_warm_later", false, 3}}) {
+       {Variant{"", false, 0, 0}, Variant{"_shaped", true, 0, 0},
+        Variant{"_warm_later", false, 3, 0},
+        Variant{"_replay", true, 0, 100}}) {
     const bool shaped = variant.shaped;
     const std::string& name = variant.name;
     SCOPED_TRACE("variant" + name);
@@ -43,6 +46,7 @@ TEST(Trainer, ResumesAKilledRunToTheSameResult) {
     config.discriminator.shaped = shaped;
     config.bc_pretrain_epochs = variant.warm_start_epochs;
     config.bc_pretrain_after = 2;
+    config.discriminator_replay = variant.replay;
     const std::string whole = fresh_dir("whole" + name),
                       killed = fresh_dir("killed" + name);
     std::atomic<bool> stop{false};
