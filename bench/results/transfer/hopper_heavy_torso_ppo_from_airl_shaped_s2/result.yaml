@@ -1,0 +1,15 @@
+task: hopper_heavy_torso
+algo: ppo
+seed: 2
+iterations: 750
+env_steps: 3072000
+seconds: 1005.120213
+demo_steps: 0
+demo_return: nan
+best_eval_return: 995.293651
+final_episodes: 20
+final_mean: 949.6187219
+final_std: 163.0887721
+final_min: 238.7714893
+final_max: 989.8870128
+policy: /work/main/bench/results/transfer/hopper_heavy_torso_ppo_from_airl_shaped_s2/policy.pt

@@ -1,0 +1,15 @@
+task: hopper_heavy_torso
+algo: ppo
+seed: 2
+iterations: 750
+env_steps: 3072000
+seconds: 584.3626162
+demo_steps: 0
+demo_return: nan
+best_eval_return: 1203.790215
+final_episodes: 20
+final_mean: 1096.537328
+final_std: 1.385027383
+final_min: 1093.582358
+final_max: 1099.352306
+policy: /work/main/bench/results/transfer/hopper_heavy_torso_ppo_from_gail_s2/policy.pt

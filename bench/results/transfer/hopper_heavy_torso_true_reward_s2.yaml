@@ -1,0 +1,2 @@
+base: ../../../config/expert_hopper.yaml
+task: hopper_heavy_torso

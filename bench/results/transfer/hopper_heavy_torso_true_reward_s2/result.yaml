@@ -1,0 +1,11 @@
+task: hopper_heavy_torso
+seed: 2
+env_steps: 3072000
+seconds: 410.1746676
+steps_per_second: 7489.492264
+checkpoint: /work/main/bench/results/transfer/hopper_heavy_torso_true_reward_s2/expert.pt
+eval_episodes: 10
+eval_mean: 1052.407011
+eval_std: 6.708946341
+eval_min: 1042.566746
+eval_max: 1064.690563
