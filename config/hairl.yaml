@@ -128,12 +128,13 @@ discriminator_gate: d
 # found a poor optimum of the frozen reward (standing, on Walker2d seed 1)
 # stays there.
 discriminator_min_epochs: 0
-# Policy samples of earlier updates that every discriminator update trains
-# on beside its own rollout's (as many as the rollout has steps, drawn from
-# a uniform sample of every step so far; AIRL's "fusion" of past policies):
-# the learned reward then keeps scoring low what earlier policies did (a
-# hopper that stands) after the policy has left it. 0: none (the paper).
-# The replay's raw observations are part of state.pt (~120 bytes a sample
+# Policy samples of earlier updates kept for the discriminator: each update
+# draws as many as its rollout has steps from a uniform sample (this many)
+# of every step so far, and its epochs take their policy samples from the
+# two together (AIRL's "fusion" of past policies; an epoch takes as many
+# steps as without). The learned reward then keeps scoring low what
+# earlier policies did (a hopper that stands) after the policy has left it.
+# 0: none (the paper). The replay is part of state.pt (~130 bytes a sample
 # on Hopper).
 discriminator_replay: 0
 discriminator_minibatch: 256

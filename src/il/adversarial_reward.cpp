@@ -81,12 +81,13 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
   torch::Tensor demo_term, policy_term;
   {
     torch::NoGradGuard no_grad;
-    demo_term =
-        evaluated_policy_term(demo_normalized, demo_prev, labels, demo_actions);
+    demo_term = evaluated_policy_term(demo_normalized, demo_prev, labels,
+                                      demo_actions, demo_actions);
     policy_term = rollout_policy_term(rollout, policy_actions);
   }
-  // The policy's side of the training samples: the rollout's, then the
-  // replay's (normalised now, as the demos are).
+  // The policy's side of the training samples: the rollout's, then as many
+  // of the replay's (normalised now, as the demos are; log pi now, of the
+  // action as sampled).
   torch::Tensor train_observations = rollout.observations;
   Successors train_successor = policy_successor;
   torch::Tensor train_prev = rollout.prev_options;
@@ -94,34 +95,41 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
   torch::Tensor train_actions = policy_actions;
   torch::Tensor train_term = policy_term;
   if (replay_) {
-    const ReplaySamples old =
+    const ReplaySamples replayed =
         replay_->draw(rollout.observations.size(0), generator);
-    const torch::Tensor normalized = policy_->normalize(old.raw_observations);
-    train_observations = torch::cat({train_observations, normalized});
+    const torch::Tensor replayed_normalized =
+        policy_->normalize(replayed.raw_observations);
+    train_observations = torch::cat({train_observations, replayed_normalized});
     if (shaped) {
-      train_successor = {torch::cat({train_successor.observations,
-                                     policy_->normalize(old.raw_successors)}),
-                         torch::cat({train_successor.ended, old.ended})};
+      train_successor = {
+          torch::cat({train_successor.observations,
+                      policy_->normalize(replayed.raw_successors)}),
+          torch::cat({train_successor.ended, replayed.ended})};
     }
-    train_prev = torch::cat({train_prev, old.prev_options});
-    train_options = torch::cat({train_options, old.options});
-    train_actions = torch::cat({train_actions, old.actions});
+    train_prev = torch::cat({train_prev, replayed.prev_options});
+    train_options = torch::cat({train_options, replayed.options});
+    train_actions = torch::cat({train_actions, replayed.executed});
     if (train_term.defined()) {
       torch::NoGradGuard no_grad;
-      train_term = torch::cat(
-          {train_term, evaluated_policy_term(normalized, old.prev_options,
-                                             old.options, old.actions)});
+      train_term =
+          torch::cat({train_term, evaluated_policy_term(
+                                      replayed_normalized,
+                                      replayed.prev_options, replayed.options,
+                                      replayed.actions, replayed.executed)});
     }
-    replay_->offer(rollout, policy_actions, generator);
   }
   const auto rows_of = [](const torch::Tensor& term, const torch::Tensor& i) {
     return term.defined() ? term.index_select(0, i) : term;
   };
-  const int64_t policy_rows = train_observations.size(0);
+  // An epoch takes the rollout's count of policy samples (a random share of
+  // rollout and replay together): the replay changes what D sees, not how
+  // many steps it takes.
+  const int64_t policy_rows = rollout.observations.size(0);
+  const int64_t train_rows = train_observations.size(0);
   const int64_t demo_rows = demo_normalized.size(0);
   // Absorbing states weigh as often as terminations occur per step.
   const double policy_absorbing =
-      rollout.terminated.sum().item<double>() / rollout.observations.size(0);
+      rollout.terminated.sum().item<double>() / policy_rows;
   const double demo_absorbing =
       static_cast<double>(demos.terminations()) / demo_rows;
   // The shares of this update's samples, expert and policy, that D tells
@@ -165,7 +173,8 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
     loss_sum = 0;  // the last epoch's mean is reported
     batches = 0;
     const torch::Tensor policy_order =
-        torch::randperm(policy_rows, generator, torch::kLong);
+        torch::randperm(train_rows, generator, torch::kLong)
+            .narrow(0, 0, policy_rows);
     torch::Tensor demo_order =
         torch::randperm(demo_rows, generator, torch::kLong);
     int64_t demo_next = 0;
@@ -239,6 +248,9 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
   }
   discriminator_->eval();
   if (!gated) shares = accuracy();
+  // Offered after the draw and the epochs: no update trains on its own
+  // rollout twice.
+  if (replay_) replay_->offer(rollout, policy_actions, generator);
   p.discriminator_loss = batches > 0 ? loss_sum / batches : NAN;
   p.expert_accuracy = shares.expert;
   p.policy_accuracy = shares.policy;
@@ -321,11 +333,12 @@ void AdversarialReward::load(torch::serialize::InputArchive& archive) {
 
 torch::Tensor AirlReward::evaluated_policy_term(
     const torch::Tensor& normalized, const torch::Tensor& prev,
-    const torch::Tensor& labels, const torch::Tensor& actions) const {
+    const torch::Tensor& options, const torch::Tensor& actions,
+    const torch::Tensor& executed) const {
   const PolicyEvaluation ev =
-      hairl::evaluate(*policy_, normalized, prev, labels, actions);
-  return log_pi_term(ev.log_prob_high, ev.log_prob_low, normalized, labels,
-                     actions);
+      hairl::evaluate(*policy_, normalized, prev, options, actions);
+  return log_pi_term(ev.log_prob_high, ev.log_prob_low, normalized, options,
+                     executed);
 }
 
 torch::Tensor AirlReward::rollout_policy_term(

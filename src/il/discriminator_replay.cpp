@@ -2,6 +2,8 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,7 +25,8 @@ constexpr ReplayTensor kReplayTensors[] = {
     {"ended", &ReplaySamples::ended},
     {"prev_options", &ReplaySamples::prev_options},
     {"options", &ReplaySamples::options},
-    {"actions", &ReplaySamples::actions}};
+    {"actions", &ReplaySamples::actions},
+    {"executed", &ReplaySamples::executed}};
 
 }  // namespace
 
@@ -48,11 +51,13 @@ DiscriminatorReplay::DiscriminatorReplay(int64_t capacity, int observation_size,
   kept_.prev_options = torch::zeros({0}, torch::kLong);
   kept_.options = torch::zeros({0}, torch::kLong);
   kept_.actions = torch::zeros({0, action_size});
+  kept_.executed = torch::zeros({0, action_size});
 }
 
 ReplaySamples DiscriminatorReplay::draw(int64_t rows,
                                         at::Generator& generator) const {
   const int64_t take = std::min(rows, size());
+  if (take == 0) return kept_;
   return kept_.select(
       torch::randperm(size(), generator, torch::kLong).narrow(0, 0, take));
 }
@@ -67,15 +72,16 @@ void DiscriminatorReplay::offer(const Rollout& rollout,
   const torch::Tensor candidates =
       rollout.truncated.narrow(0, 0, known).logical_not().nonzero().squeeze(1);
   const int64_t count = candidates.size(0);
-  ReplaySamples offered;
-  offered.raw_observations =
+  ReplaySamples candidate;
+  candidate.raw_observations =
       rollout.raw_observations.index_select(0, candidates);
-  offered.raw_successors =
+  candidate.raw_successors =
       rollout.raw_observations.index_select(0, candidates + rollout.envs);
-  offered.ended = rollout.terminated.index_select(0, candidates);
-  offered.prev_options = rollout.prev_options.index_select(0, candidates);
-  offered.options = rollout.options.index_select(0, candidates);
-  offered.actions = executed.index_select(0, candidates);
+  candidate.ended = rollout.terminated.index_select(0, candidates);
+  candidate.prev_options = rollout.prev_options.index_select(0, candidates);
+  candidate.options = rollout.options.index_select(0, candidates);
+  candidate.actions = rollout.actions.index_select(0, candidates);
+  candidate.executed = executed.index_select(0, candidates);
 
   // Reservoir sampling: the n-th step offered takes a uniformly drawn slot
   // when that draw falls among the capacity's, so every step offered so far
@@ -114,7 +120,7 @@ void DiscriminatorReplay::offer(const Rollout& rollout,
       kept = torch::cat({kept, torch::zeros(shape, kept.options())});
     }
     kept.index_copy_(0, slot_index,
-                     (offered.*t.field).index_select(0, from_index));
+                     (candidate.*t.field).index_select(0, from_index));
   }
 }
 
@@ -126,27 +132,54 @@ void DiscriminatorReplay::save(torch::serialize::OutputArchive& archive) const {
 }
 
 void DiscriminatorReplay::load(torch::serialize::InputArchive& archive) {
-  ReplaySamples read;
+  const auto refuse = [](const std::string& what) {
+    throw std::runtime_error("the run's discriminator replay " + what);
+  };
+  const auto read = [&](const std::string& name) {
+    torch::Tensor tensor;
+    if (!archive.try_read("replay_" + name, tensor)) {
+      refuse("has no " + name +
+             " (a state saved with discriminator_replay 0?)");
+    }
+    return tensor;
+  };
+  ReplaySamples loaded;
   for (const ReplayTensor& t : kReplayTensors) {
-    torch::Tensor& tensor = read.*t.field;
-    archive.read(std::string("replay_") + t.name, tensor);
+    const torch::Tensor tensor = read(t.name);
     const torch::Tensor& mine = kept_.*t.field;
-    if (tensor.dim() != mine.dim() ||
-        tensor.scalar_type() != mine.scalar_type() ||
-        (mine.dim() == 2 && tensor.size(1) != mine.size(1)) ||
-        tensor.size(0) > capacity_ ||
-        tensor.size(0) != read.raw_observations.size(0)) {
-      throw std::runtime_error(
-          std::string("the discriminator replay's ") + t.name + " are " +
-          std::to_string(tensor.dim()) + "-dimensional of " +
-          std::to_string(tensor.size(0)) + " rows; expected this run's sizes" +
-          " and at most " + std::to_string(capacity_) + " rows");
+    std::vector<int64_t> expected = mine.sizes().vec();
+    expected[0] = tensor.dim() > 0 ? tensor.size(0) : 0;
+    if (tensor.scalar_type() != mine.scalar_type() ||
+        tensor.sizes().vec() != expected) {
+      std::ostringstream message;
+      message << t.name << " are " << tensor.scalar_type() << " "
+              << tensor.sizes() << "; expected " << mine.scalar_type()
+              << " (rows" << (mine.dim() == 2 ? ", " : "")
+              << (mine.dim() == 2 ? std::to_string(mine.size(1)) : "") << ")";
+      refuse(message.str());
+    }
+    loaded.*t.field = tensor;
+  }
+  const int64_t rows = loaded.rows();
+  for (const ReplayTensor& t : kReplayTensors) {
+    if ((loaded.*t.field).size(0) != rows) {
+      refuse(std::string("has ") + std::to_string((loaded.*t.field).size(0)) +
+             " " + t.name + " for " + std::to_string(rows) + " observations");
     }
   }
-  torch::Tensor offered;
-  archive.read("replay_offered", offered);
-  kept_ = read;
-  offered_ = offered.item<int64_t>();
+  const torch::Tensor offered = read("offered");
+  if (offered.numel() != 1 || offered.scalar_type() != torch::kLong) {
+    refuse("offered count is not one integer");
+  }
+  const int64_t count = offered.item<int64_t>();
+  // A reservoir holds every step offered until it is full, then stays full.
+  if (rows != std::min(count, capacity_)) {
+    refuse("holds " + std::to_string(rows) + " samples of " +
+           std::to_string(count) + " offered; expected min(offered, " +
+           std::to_string(capacity_) + ", the capacity)");
+  }
+  kept_ = loaded;
+  offered_ = count;
 }
 
 }  // namespace hairl

@@ -71,11 +71,13 @@ class AdversarialReward {
   AdversarialReward(const TrainerConfig& config, Policy policy,
                     const ControlLimits& limits);
   // What D's logit takes from f for samples the rollout did not draw (the
-  // demos', the replay's: log pi evaluated now) and for the rollout's
+  // demos', the replay's: log pi evaluated now, of `actions` as sampled and
+  // clipped to `executed`; the demos' are both) and for the rollout's
   // (`executed`: its actions clipped); undefined for none.
   virtual torch::Tensor evaluated_policy_term(
       const torch::Tensor& normalized, const torch::Tensor& prev,
-      const torch::Tensor& labels, const torch::Tensor& actions) const = 0;
+      const torch::Tensor& options, const torch::Tensor& actions,
+      const torch::Tensor& executed) const = 0;
   virtual torch::Tensor rollout_policy_term(
       const Rollout& rollout, const torch::Tensor& executed) const = 0;
   // The policy's reward for D's logit.
@@ -113,7 +115,8 @@ class AirlReward : public AdversarialReward {
  private:
   torch::Tensor evaluated_policy_term(
       const torch::Tensor& normalized, const torch::Tensor& prev,
-      const torch::Tensor& labels, const torch::Tensor& actions) const override;
+      const torch::Tensor& options, const torch::Tensor& actions,
+      const torch::Tensor& executed) const override;
   torch::Tensor rollout_policy_term(
       const Rollout& rollout, const torch::Tensor& executed) const override;
   torch::Tensor reward_of(const torch::Tensor& logit) const override;
@@ -140,6 +143,7 @@ class GailReward : public AdversarialReward {
 
  private:
   torch::Tensor evaluated_policy_term(const torch::Tensor&,
+                                      const torch::Tensor&,
                                       const torch::Tensor&,
                                       const torch::Tensor&,
                                       const torch::Tensor&) const override {

@@ -26,7 +26,8 @@ struct ReplaySamples {
   torch::Tensor ended;             // (N) bool: terminated, h(S_{t+1}) is 0
   torch::Tensor prev_options;      // (N) long
   torch::Tensor options;           // (N) long
-  torch::Tensor actions;           // (N, A) float, executed
+  torch::Tensor actions;           // (N, A) float, as sampled
+  torch::Tensor executed;          // (N, A) float, clipped to the controls
 
   int64_t rows() const { return raw_observations.size(0); }
   ReplaySamples select(const torch::Tensor& index) const;
@@ -41,16 +42,18 @@ class DiscriminatorReplay {
   int64_t size() const { return kept_.rows(); }
   // Steps offered so far; each is kept with probability capacity / offered.
   int64_t offered() const { return offered_; }
-  // min(rows, size()) distinct samples, drawn uniformly.
+  // min(rows, size()) distinct samples, drawn uniformly (an empty replay
+  // draws nothing from `generator`).
   ReplaySamples draw(int64_t rows, at::Generator& generator) const;
   // Offers the rollout's steps whose successor it holds raw (all but the
-  // last step and steps cut by the time limit), their actions `executed`.
+  // last step and steps cut by the time limit), their clipped actions
+  // `executed`.
   void offer(const Rollout& rollout, const torch::Tensor& executed,
              at::Generator& generator);
 
   void save(torch::serialize::OutputArchive& archive) const;
-  // Throws std::runtime_error unless the archive's replay has this one's
-  // sizes.
+  // Throws std::runtime_error naming what is wrong unless the archive holds
+  // a replay of this one's sizes and capacity.
   void load(torch::serialize::InputArchive& archive);
 
  private:

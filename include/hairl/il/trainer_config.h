@@ -104,8 +104,9 @@ struct TrainerConfig {
   // only the later ones).
   int discriminator_min_epochs = 0;
   // Policy samples of earlier updates kept for the later ones (a uniform
-  // sample of every rollout step so far; il/discriminator_replay.h); each
-  // update adds as many of them as its rollout has steps. 0: none.
+  // sample of every rollout step so far; il/discriminator_replay.h): each
+  // update draws as many as its rollout has steps, and its epochs take
+  // their policy samples from the two together. 0: none.
   int discriminator_replay = 0;
   int discriminator_minibatch = 256;
   double discriminator_lr = 1e-3;

@@ -26,7 +26,8 @@ using test::metrics_without_times;
 // A run stopped between checkpoints resumes to the same result, shaped f
 // (its potential h in the state) or not, with a warm start after the
 // checkpoint it resumes from, and with the discriminator's replay (in the
-// state, and past its capacity by the resumed update).
+// state, full after the first update; the resumed update is the first to
+// draw from it and replace samples in it).
 TEST(Trainer, ResumesAKilledRunToTheSameResult) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
   struct Variant {
