@@ -16,4 +16,4 @@ sampled_options_mean: 2205.025394
 sampled_options_std: 22.12866005
 sampled_options_min: 2162.586177
 sampled_options_max: 2243.371375
-policy: /work/main/bench/results/transfer/hopper_heavy_torso_hairl_s0/policy.pt
+policy: /work/main/bench/results/transfer_trials/hopper_heavy_torso_hairl_i500_s0/policy.pt
