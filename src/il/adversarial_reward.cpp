@@ -61,6 +61,41 @@ AdversarialReward::AdversarialReward(const TrainerConfig& config, Policy policy,
 
 AdversarialReward::~AdversarialReward() = default;
 
+struct AdversarialReward::PolicySamples {
+  torch::Tensor observations;  // normalised
+  Successors next;             // only where f is shaped
+  torch::Tensor prev_options, options;
+  torch::Tensor executed;  // the actions clipped, which D sees
+  torch::Tensor term;      // undefined where D's logit is f itself
+
+  int64_t rows() const { return observations.size(0); }
+};
+
+AdversarialReward::PolicySamples AdversarialReward::with_replayed(
+    PolicySamples samples, at::Generator& generator) const {
+  const ReplaySamples replayed = replay_->draw(samples.rows(), generator);
+  const torch::Tensor normalized =
+      policy_->normalize(replayed.raw_observations);
+  samples.observations = torch::cat({samples.observations, normalized});
+  if (samples.next.observations.defined()) {
+    samples.next = {torch::cat({samples.next.observations,
+                                policy_->normalize(replayed.raw_successors)}),
+                    torch::cat({samples.next.ended, replayed.ended})};
+  }
+  samples.prev_options =
+      torch::cat({samples.prev_options, replayed.prev_options});
+  samples.options = torch::cat({samples.options, replayed.options});
+  samples.executed = torch::cat({samples.executed, replayed.executed});
+  if (samples.term.defined()) {
+    torch::NoGradGuard no_grad;
+    samples.term = torch::cat(
+        {samples.term, evaluated_policy_term(normalized, replayed.prev_options,
+                                             replayed.options, replayed.actions,
+                                             replayed.executed)});
+  }
+  return samples;
+}
+
 void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
                               const torch::Tensor& demo_normalized,
                               const torch::Tensor& labels,
@@ -85,39 +120,12 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
                                       demo_actions, demo_actions);
     policy_term = rollout_policy_term(rollout, policy_actions);
   }
-  // The policy's side of the training samples: the rollout's, then as many
-  // of the replay's (normalised now, as the demos are; log pi now, of the
-  // action as sampled).
-  torch::Tensor train_observations = rollout.observations;
-  Successors train_successor = policy_successor;
-  torch::Tensor train_prev = rollout.prev_options;
-  torch::Tensor train_options = rollout.options;
-  torch::Tensor train_actions = policy_actions;
-  torch::Tensor train_term = policy_term;
-  if (replay_) {
-    const ReplaySamples replayed =
-        replay_->draw(rollout.observations.size(0), generator);
-    const torch::Tensor replayed_normalized =
-        policy_->normalize(replayed.raw_observations);
-    train_observations = torch::cat({train_observations, replayed_normalized});
-    if (shaped) {
-      train_successor = {
-          torch::cat({train_successor.observations,
-                      policy_->normalize(replayed.raw_successors)}),
-          torch::cat({train_successor.ended, replayed.ended})};
-    }
-    train_prev = torch::cat({train_prev, replayed.prev_options});
-    train_options = torch::cat({train_options, replayed.options});
-    train_actions = torch::cat({train_actions, replayed.executed});
-    if (train_term.defined()) {
-      torch::NoGradGuard no_grad;
-      train_term =
-          torch::cat({train_term, evaluated_policy_term(
-                                      replayed_normalized,
-                                      replayed.prev_options, replayed.options,
-                                      replayed.actions, replayed.executed)});
-    }
-  }
+  // The policy's side of the training samples: the rollout's, and with
+  // the replay as many of earlier rollouts'.
+  PolicySamples train{rollout.observations, policy_successor,
+                      rollout.prev_options, rollout.options,
+                      policy_actions,       policy_term};
+  if (replay_) train = with_replayed(std::move(train), generator);
   const auto rows_of = [](const torch::Tensor& term, const torch::Tensor& i) {
     return term.defined() ? term.index_select(0, i) : term;
   };
@@ -125,7 +133,6 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
   // rollout and replay together): the replay changes what D sees, not how
   // many steps it takes.
   const int64_t policy_rows = rollout.observations.size(0);
-  const int64_t train_rows = train_observations.size(0);
   const int64_t demo_rows = demo_normalized.size(0);
   // Absorbing states weigh as often as terminations occur per step.
   const double policy_absorbing =
@@ -173,7 +180,7 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
     loss_sum = 0;  // the last epoch's mean is reported
     batches = 0;
     const torch::Tensor policy_order =
-        torch::randperm(train_rows, generator, torch::kLong)
+        torch::randperm(train.rows(), generator, torch::kLong)
             .narrow(0, 0, policy_rows);
     torch::Tensor demo_order =
         torch::randperm(demo_rows, generator, torch::kLong);
@@ -214,13 +221,14 @@ void AdversarialReward::train(const Rollout& rollout, const DemoBatch& demos,
           f(expert_obs, expert_next, demo_prev.index_select(0, ei),
             labels.index_select(0, ei), expert_act);
       const torch::Tensor policy_f =
-          f(train_observations.index_select(0, pi), train_successor.select(pi),
-            train_prev.index_select(0, pi), train_options.index_select(0, pi),
-            train_actions.index_select(0, pi));
+          f(train.observations.index_select(0, pi), train.next.select(pi),
+            train.prev_options.index_select(0, pi),
+            train.options.index_select(0, pi),
+            train.executed.index_select(0, pi));
       const torch::Tensor expert_logit =
           logit_of(expert_f, rows_of(demo_term, ei));
       const torch::Tensor policy_logit =
-          logit_of(policy_f, rows_of(train_term, pi));
+          logit_of(policy_f, rows_of(train.term, pi));
       torch::Tensor loss =
           -log_d(expert_logit).mean() - log_one_minus_d(policy_logit).mean();
       if (config_.absorbing) {

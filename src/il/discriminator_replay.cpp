@@ -153,9 +153,8 @@ void DiscriminatorReplay::load(torch::serialize::InputArchive& archive) {
         tensor.sizes().vec() != expected) {
       std::ostringstream message;
       message << t.name << " are " << tensor.scalar_type() << " "
-              << tensor.sizes() << "; expected " << mine.scalar_type()
-              << " (rows" << (mine.dim() == 2 ? ", " : "")
-              << (mine.dim() == 2 ? std::to_string(mine.size(1)) : "") << ")";
+              << tensor.sizes() << "; expected " << mine.scalar_type() << ", "
+              << (mine.dim() == 2 ? mine.size(1) : 1) << " a row";
       refuse(message.str());
     }
     loaded.*t.field = tensor;

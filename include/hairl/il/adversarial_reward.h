@@ -92,6 +92,13 @@ class AdversarialReward {
   const ControlLimits& limits_;
 
  private:
+  // The policy's side of a discriminator update: per row what f reads and
+  // D's policy term.
+  struct PolicySamples;
+  // `samples` followed by as many drawn from the replay: normalised now, as
+  // the demos are, their log pi now, of the action as sampled.
+  PolicySamples with_replayed(PolicySamples samples,
+                              at::Generator& generator) const;
   // f of each row: g, plus gamma h(S') - h(S) when shaped (S' the row's
   // successor in `next`, which only a shaped f reads).
   torch::Tensor f(const torch::Tensor& normalized, const Successors& next,
