@@ -20,6 +20,8 @@
 #   TABLE=table1_other_expert DEMOS_DIR=DIR bash bench/table1.sh
 #     (demos DIR/TASK.bag instead of data/demos/TASK.bag: bench/other_expert.sh;
 #     REFERENCE=0 leaves out the runs on the authors' Hopper demos)
+#   TABLE=table1_candidate CONFIG=FILE.yaml bash bench/table1.sh
+#     (a candidate config instead of config/hairl.yaml, in its own folder)
 #   HAIRL_TRAIN=/copy/hairl_train HAIRL_LIBS=/copy/lib bash bench/table1.sh
 #     (another build: a copy of hairl_train and its libhairl_*.so keeps long
 #     runs going while the workspace is rebuilt; HAIRL_LIBS goes before the
@@ -34,13 +36,14 @@ csv="$repo/bench/results/$table.csv"
 mkdir -p "$out"
 [ -f "$csv" ] || echo "task,demos,algo,seed,iterations,env_steps,seconds,demo_return,final_mean,final_std,final_min,final_max,best_eval_return,final_success_rate,final_option_agreement" > "$csv"
 tool="${HAIRL_TRAIN:-$ws/devel/bin/hairl_train}"
+config="$(realpath "${CONFIG:-$repo/config/hairl.yaml}")"
 declare -A demo_steps=([hopper]=1000 [walker2d]=5000 [antpush]=10000)
 
 # One run: NAME TASK ALGO SEED DEMO_BAG.
 run() {
   local name=$1 task=$2 algo=$3 seed=$4 bag=$5 dir="$out/$1"
   [ -f "$dir/result.yaml" ] && { echo "skip $name (done)"; return; }
-  resumable_run "$dir" "$repo/config/hairl.yaml" --demos "$bag" --task "$task" \
+  resumable_run "$dir" "$config" --demos "$bag" --task "$task" \
     --algo "$algo" --seed "$seed" --demo-steps "${demo_steps[$task]}" \
     --threads "$threads" ${ITERATIONS:+--iterations $ITERATIONS} || return 0
   local -A r
@@ -52,7 +55,7 @@ export -f run resumable_run
 # The runs side by side share the cores.
 threads=$(( $(nproc) / ${PARALLEL:-2} ))
 [ "$threads" -ge 1 ] || threads=1
-export out csv tool repo threads
+export out csv tool config repo threads
 export demo_steps_hopper=${demo_steps[hopper]} demo_steps_walker2d=${demo_steps[walker2d]} demo_steps_antpush=${demo_steps[antpush]}
 
 # H-AIRL first on every task (with the reference demos), the comparison set
