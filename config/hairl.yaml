@@ -23,6 +23,12 @@ demo_steps: 1000          # whole demo episodes, shuffled by seed, up to this ma
 # only (the imitation settings below do not apply; config/reward_ppo.yaml
 # sets PPO from scratch).
 reward: ""
+# With a shaped reward (learned with discriminator.shaped, as
+# config/hairl_shaped.yaml does): pay its whole f = g + gamma h(S') - h(S),
+# the potential h saved with g included, instead of g alone. h holds what
+# the source's dynamics made of the expert's value; false: g, AIRL's
+# disentangled reward.
+reward_potential: false
 # E-step for unannotated demos (annotated ones skip it): viterbi, the MAP
 # option path under the current policy (the reference's default), or
 # posterior, samples from the GRU posterior (the paper's Algorithm 1).

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
 #include "hairl/il/demo_batch.h"
 #include "hairl/il/estep.h"
+#include "hairl/il/successors.h"
 #include "hairl/rl/control_limits.h"
 #include "hairl/rl/rollout.h"
 #include "hairl/rl/segments.h"
@@ -14,8 +16,13 @@
 
 namespace hairl {
 
-LearnedReward::LearnedReward(RewardCheckpoint checkpoint)
-    : checkpoint_(std::move(checkpoint)) {}
+LearnedReward::LearnedReward(RewardCheckpoint checkpoint, bool with_potential)
+    : checkpoint_(std::move(checkpoint)), with_potential_(with_potential) {
+  if (with_potential_ && !checkpoint_.discriminator->config().shaped) {
+    throw std::logic_error(
+        "LearnedReward: a potential asked of a reward learned without one");
+  }
+}
 
 void LearnedReward::check_compatible(const std::string& name,
                                      const std::string& task,
@@ -61,9 +68,25 @@ torch::Tensor LearnedReward::absorbing_reward() const {
 torch::Tensor LearnedReward::rewards(const Rollout& rollout,
                                      const torch::Tensor& executed,
                                      double gamma) const {
-  const torch::Tensor steps =
-      step_rewards(rollout.raw_observations, rollout.prev_options,
-                   rollout.options, executed);
+  torch::Tensor steps;
+  if (with_potential_) {
+    torch::NoGradGuard no_grad;
+    Discriminator discriminator = checkpoint_.discriminator;  // shares it
+    const ObservationNormalizer& normalizer = checkpoint_.normalizer;
+    const torch::Tensor normalized =
+        normalizer.normalize(rollout.raw_observations);
+    const Successors next = raw_rollout_successors(rollout);
+    const torch::Tensor f =
+        discriminator->forward(normalized, rollout.prev_options,
+                               rollout.options, executed) +
+        discriminator->shaping(normalized,
+                               normalizer.normalize(next.observations),
+                               next.ended, gamma);
+    steps = reward_of_f(checkpoint_.form, f);
+  } else {
+    steps = step_rewards(rollout.raw_observations, rollout.prev_options,
+                         rollout.options, executed);
+  }
   if (!checkpoint_.absorbing) return steps;
   return with_absorbing(steps, rollout.terminated, gamma, absorbing_reward());
 }

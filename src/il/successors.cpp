@@ -15,12 +15,27 @@ Successors Successors::select(const torch::Tensor& index) const {
   return {observations.index_select(0, index), ended.index_select(0, index)};
 }
 
-Successors rollout_successors(const Rollout& rollout) {
-  const torch::Tensor next = torch::cat(
-      {rollout.observations.slice(0, rollout.envs), rollout.last_observations});
-  return {torch::where(rollout.truncated.unsqueeze(1),
-                       rollout.truncation_observations, next),
+namespace {
+// The successors of a rollout's `steps`, given its `last` observations and
+// the final ones where the time limit cut (`truncation`), in their space.
+Successors successors_of(const Rollout& rollout, const torch::Tensor& steps,
+                         const torch::Tensor& last,
+                         const torch::Tensor& truncation) {
+  const torch::Tensor next = torch::cat({steps.slice(0, rollout.envs), last});
+  return {torch::where(rollout.truncated.unsqueeze(1), truncation, next),
           rollout.terminated};
+}
+}  // namespace
+
+Successors rollout_successors(const Rollout& rollout) {
+  return successors_of(rollout, rollout.observations, rollout.last_observations,
+                       rollout.truncation_observations);
+}
+
+Successors raw_rollout_successors(const Rollout& rollout) {
+  return successors_of(rollout, rollout.raw_observations,
+                       rollout.raw_last_observations,
+                       rollout.raw_truncation_observations);
 }
 
 Successors demo_successors(const torch::Tensor& normalized,

@@ -52,8 +52,16 @@ RunFiles::RunFiles(std::string dir)
 
 void Trainer::State::set_given_reward(std::string bytes,
                                       const std::string& name) {
-  auto learned = std::make_unique<LearnedReward>(
-      reward_from_checkpoint_bytes(bytes, name));
+  RewardCheckpoint checkpoint = reward_from_checkpoint_bytes(bytes, name);
+  if (config.reward_potential && !checkpoint.discriminator->config().shaped) {
+    throw CheckpointError(
+        "reward '" + name +
+        "' has no potential h (its run's discriminator.shaped was false); "
+        "reward_potential needs a shaped reward, as config/hairl_shaped.yaml "
+        "learns: set it false to pay this reward's f");
+  }
+  auto learned = std::make_unique<LearnedReward>(std::move(checkpoint),
+                                                 config.reward_potential);
   learned->check_compatible(
       name, config.task, run->collector->observation_size(),
       run->collector->action_size(), algo.hierarchical, options());

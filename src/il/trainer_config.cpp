@@ -95,6 +95,10 @@ void TrainerConfig::validate() const {
   require(a.imitation == Imitation::kNone || reward.empty(),
           "reward '" + reward + "' is for algo ppo or option_ppo; " + algo +
               " learns its own reward from demos: leave reward empty");
+  require(a.imitation == Imitation::kNone || !reward_potential,
+          "reward_potential is for algo ppo or option_ppo, which train on a "
+          "learned reward; " +
+              algo + " learns its own: leave it false");
   // The shaped f is AIRL's: D = exp f / (exp f + pi) makes h take up the
   // expert's value; GAIL's logit has no such meaning.
   require(!discriminator.shaped || a.imitation == Imitation::kAirl,

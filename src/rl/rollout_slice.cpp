@@ -135,6 +135,7 @@ SliceRollout RolloutSlice::collect(PolicyImpl& policy, int steps,
   std::vector<uint8_t> terminated(rows, 0), truncated(rows, 0);
   r.truncation_observations =
       torch::zeros({static_cast<int64_t>(rows), batch_.observation_size()});
+  r.raw_truncation_observations = torch::zeros_like(r.truncation_observations);
   RowMatrix env_actions(envs, batch_.action_size());
 
   for (int t = 0; t < steps; ++t) {
@@ -185,8 +186,10 @@ SliceRollout RolloutSlice::collect(PolicyImpl& policy, int steps,
       // The time limit cut these episodes: their last state still has a
       // value, which the advantage must see.
       const torch::Tensor index = torch::tensor(truncated_rows, torch::kLong);
-      const torch::Tensor final_obs = policy.normalize(
-          to_tensor(step.final_observations).index_select(0, index));
+      const torch::Tensor final_raw =
+          to_tensor(step.final_observations).index_select(0, index);
+      const torch::Tensor final_obs = policy.normalize(final_raw);
+      r.raw_truncation_observations.index_copy_(0, index + t * envs, final_raw);
       r.truncation_observations.index_copy_(0, index + t * envs, final_obs);
       const torch::Tensor values =
           high_level_value(policy, final_obs, a.option.index_select(0, index));
@@ -219,7 +222,8 @@ SliceRollout RolloutSlice::collect(PolicyImpl& policy, int steps,
                     .to(torch::kBool);
   r.truncation_value =
       torch::from_blob(truncation_value.data(), {total}).clone();
-  r.last_observations = policy.normalize(to_tensor(batch_.observations()));
+  r.raw_last_observations = to_tensor(batch_.observations());
+  r.last_observations = policy.normalize(r.raw_last_observations);
   r.last_value = high_level_value(policy, r.last_observations, prev_options_);
   return out;
 }

@@ -57,7 +57,8 @@ void info(const std::string& path) {
   if (config.shaped) {
     std::printf(
         "  f here is g, of the run's shaped f = g + gamma h(S') - h(S): the "
-        "potential h, saved with it, is not scored\n");
+        "potential h, saved with it, is scored by a PPO run with "
+        "reward_potential true only\n");
   }
   std::string hidden;
   for (int h : config.hidden) {

@@ -21,7 +21,12 @@ struct Rollout;
 
 class LearnedReward {
  public:
-  explicit LearnedReward(RewardCheckpoint checkpoint);
+  // `with_potential`: a shaped reward (discriminator.shaped) pays a rollout
+  // step the form of its whole f = g + gamma h(S') - h(S), the potential h
+  // saved with g, rather than of g alone (TrainerConfig::reward_potential);
+  // std::logic_error for a reward without one.
+  explicit LearnedReward(RewardCheckpoint checkpoint,
+                         bool with_potential = false);
 
   const RewardCheckpoint& checkpoint() const { return checkpoint_; }
   // Throws CheckpointError naming the reward (`name`) unless it is for
@@ -41,13 +46,15 @@ class LearnedReward {
                              const torch::Tensor& executed) const;
   // The absorbing state's reward, a 0-d tensor: 0 when it was not learned.
   torch::Tensor absorbing_reward() const;
-  // step_rewards of a rollout whose executed actions are `executed`, with
-  // the absorbing state's value added at terminations (with_absorbing).
+  // step_rewards of a rollout whose executed actions are `executed` (with
+  // the potential's gamma h(S') - h(S) inside the form where it is used),
+  // with the absorbing state's value added at terminations (with_absorbing).
   torch::Tensor rewards(const Rollout& rollout, const torch::Tensor& executed,
                         double gamma) const;
 
  private:
   RewardCheckpoint checkpoint_;
+  bool with_potential_;
 };
 
 // One demo episode as a learned reward sees it.

@@ -23,6 +23,8 @@ struct Successors {
 // further on, after the last step S_T, and where the time limit cut the
 // episode its final state (the row after it is the next episode's start).
 Successors rollout_successors(const Rollout& rollout);
+// The same before normalisation (the rollout's raw observations).
+Successors raw_rollout_successors(const Rollout& rollout);
 
 // A demo's rows are its episodes one after another: S_{t+1} is the next
 // row. A terminated episode's last row has none; a truncated one's next

@@ -61,6 +61,10 @@ struct TrainerConfig {
   // The learned reward (a run's reward.pt) that algo ppo or option_ppo
   // trains on, without demos; empty for the other algos.
   std::string reward;
+  // With a shaped reward: pay the form of its whole f = g + gamma h(S') -
+  // h(S), the potential learned with g included (it was learned under the
+  // source's dynamics), rather than g alone.
+  bool reward_potential = false;
   EStep e_step = EStep::kViterbi;
   // Demos annotated with options: "use" trains on their labels (no E-step);
   // "check" runs the E-step as on unannotated demos and scores its labels
@@ -160,6 +164,7 @@ struct TrainerConfig {
     v("iterations", iterations);
     v("demo_steps", demo_steps);
     v("reward", reward);
+    v("reward_potential", reward_potential);
     v("e_step", e_step);
     v("demo_labels", demo_labels);
     v("il_weight", il_weight);

@@ -34,10 +34,14 @@ struct Rollout {
   // S_final normalised as `observations` where truncated, 0 elsewhere: the
   // successor of a step the time limit cut (the next row starts anew).
   torch::Tensor truncation_observations;  // (T*B, D)
+  // The same before normalisation, for rewards with a normaliser of their
+  // own (a learned reward's potential, il/learned_reward.h).
+  torch::Tensor raw_truncation_observations;  // (T*B, D)
   // V(S_T, Z_{T-1}) after the last step, to bootstrap the unfinished tail.
   torch::Tensor last_value;  // (B)
   // S_T normalised as `observations`: with them, each step's successor.
-  torch::Tensor last_observations;  // (B, D)
+  torch::Tensor last_observations;      // (B, D)
+  torch::Tensor raw_last_observations;  // (B, D): the same, raw
 
   // Episodes that finished during the rollout: true return and length.
   std::vector<double> episode_returns;
@@ -69,8 +73,11 @@ inline const std::vector<RolloutTensor>& rollout_tensors() {
       {"truncated", &Rollout::truncated, true},
       {"truncation_value", &Rollout::truncation_value, true},
       {"truncation_observations", &Rollout::truncation_observations, true},
+      {"raw_truncation_observations", &Rollout::raw_truncation_observations,
+       true},
       {"last_value", &Rollout::last_value, false},
-      {"last_observations", &Rollout::last_observations, false}};
+      {"last_observations", &Rollout::last_observations, false},
+      {"raw_last_observations", &Rollout::raw_last_observations, false}};
   return tensors;
 }
 

@@ -120,12 +120,37 @@ TEST(LearnedReward, AShapedRewardPaysTheShapedFAndExportsG) {
   // The reward a PPO run on reward.pt is paid is g's, without h.
   LearnedReward learned(exported);
   const torch::Tensor executed = limits.clip(rollout.actions);
+  const ObservationNormalizer& own = exported.normalizer;
+  const torch::Tensor g_own = exported.discriminator->forward(
+      own.normalize(rollout.raw_observations), rollout.prev_options,
+      rollout.options, executed);
   EXPECT_TRUE(torch::allclose(
-      learned.rewards(rollout, executed, config.ppo.gamma),
-      exported.discriminator->forward(
-          exported.normalizer.normalize(rollout.raw_observations),
-          rollout.prev_options, rollout.options, executed),
-      1e-5, 1e-5));
+      learned.rewards(rollout, executed, config.ppo.gamma), g_own, 1e-5, 1e-5));
+  // With reward_potential, g + gamma h(S') - h(S), the raw successors seen
+  // through the reward's own normaliser: row t * B + b's is row (t+1) * B
+  // + b, the final state where the time limit cut, S_T after the last step;
+  // none after a termination.
+  rollout.raw_truncation_observations = torch::zeros({12, 11});
+  rollout.raw_truncation_observations[6] = torch::randn({11}) * 3;
+  rollout.raw_last_observations = torch::randn({2, 11}) * 3;
+  const LearnedReward with_h(exported, true);
+  const torch::Tensor got = with_h.rewards(rollout, executed, 0.9);
+  for (int row = 0; row < 12; ++row) {
+    SCOPED_TRACE(row);
+    const int t = row / 2, b = row % 2;
+    const torch::Tensor raw_next = row == 6
+                                       ? rollout.raw_truncation_observations[6]
+                                   : t == 5 ? rollout.raw_last_observations[b]
+                                            : rollout.raw_observations[row + 2];
+    const torch::Tensor one =
+        exported.discriminator->shaping(
+            own.normalize(rollout.raw_observations[row].unsqueeze(0)),
+            own.normalize(raw_next.unsqueeze(0)), torch::tensor({row == 5}),
+            0.9) +
+        g_own[row];
+    EXPECT_NEAR(got[row].item<float>(), one.item<float>(), 1e-5);
+  }
+  EXPECT_GT((got - g_own).abs().min().item<float>(), 0);
 }
 
 // A reward checkpoint of a random f over 4 options (or flat) and a
@@ -216,6 +241,10 @@ TEST(LearnedReward, RefusesAPolicyOrTaskItDoesNotFit) {
   EXPECT_NE(refusal(options, "hopper", 11, 3, true, 2)
                 .find("expected a policy of 2 options"),
             std::string::npos);
+  // A reward learned without a potential has none to give (the trainer
+  // refuses reward_potential for it by name: APpoRunTrainsOnAnotherRunsReward).
+  EXPECT_THROW(LearnedReward(random_reward(4, RewardForm::kF, false), true),
+               std::logic_error);
 }
 
 TEST(LearnedReward, ScoresDemoEpisodesAndRanksThem) {
@@ -348,6 +377,16 @@ TEST(LearnedReward, APpoRunTrainsOnAnotherRunsReward) {
     EXPECT_NE(std::string(e.what()).find("is for hopper"), std::string::npos)
         << e.what();
   }
+  TrainerConfig potential = config;
+  potential.reward_potential = true;
+  try {
+    Trainer(potential, Demonstrations(), HAIRL_MODEL_DIR, refused);
+    FAIL();
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no potential h"),
+              std::string::npos)
+        << e.what();
+  }
   TrainerConfig none = config;
   none.reward.clear();
   try {
@@ -399,7 +438,8 @@ TEST(LearnedReward, AStateOnlyRunExportsARewardOfStatesAndOptions) {
 }
 
 // A shaped run trains h beside g and saves both in reward.pt, whose reward
-// scores g alone (its resume: Trainer.ResumesAKilledRunToTheSameResult).
+// scores g alone (its resume: Trainer.ResumesAKilledRunToTheSameResult);
+// option_ppo with reward_potential is paid the whole f by it, which differs.
 TEST(LearnedReward, AShapedRunSavesItsPotentialInTheReward) {
   const Demonstrations demos = scripted_demos("hopper", 2, 60);
   TrainerConfig config = tiny_config("hairl");
@@ -418,6 +458,22 @@ TEST(LearnedReward, AShapedRunSavesItsPotentialInTheReward) {
   EXPECT_TRUE(reward.discriminator->named_parameters().contains(
       "potential.layers.0.weight"))
       << "h is saved";
+  std::vector<double> paid[2];
+  for (bool potential : {false, true}) {
+    TrainerConfig ppo = tiny_config("option_ppo");
+    ppo.reward = trainer.files().reward;
+    ppo.reward_potential = potential;
+    ppo.iterations = 1;
+    Trainer on_reward(ppo, Demonstrations(), HAIRL_MODEL_DIR,
+                      fresh_dir(potential ? "on_f" : "on_g"));
+    run_training(on_reward, stop, [&](const TrainerProgress& p) {
+      paid[potential].push_back(p.imitation_reward);
+    });
+  }
+  ASSERT_EQ(paid[0].size(), 1u);
+  ASSERT_EQ(paid[1].size(), 1u);
+  EXPECT_TRUE(std::isfinite(paid[1][0]));
+  EXPECT_NE(paid[0][0], paid[1][0]);
 }
 
 }  // namespace

@@ -43,6 +43,13 @@ TEST(Successors, ARolloutsAreTheNextStepOfTheSameEnvironment) {
         torch::full({size}, expected[static_cast<size_t>(row)])));
     EXPECT_EQ(next.ended[row].item<bool>(), row == 1);
   }
+  // The raw ones take the same rows of the raw tensors.
+  r.raw_observations = r.observations * -10;
+  r.raw_last_observations = r.last_observations * -10;
+  r.raw_truncation_observations = r.truncation_observations * -10;
+  const Successors raw = raw_rollout_successors(r);
+  EXPECT_TRUE(raw.observations.equal(next.observations * -10));
+  EXPECT_TRUE(raw.ended.equal(next.ended));
   // select keeps rows together, and none stays none.
   const Successors picked = next.select(torch::tensor({4, 1}, torch::kLong));
   EXPECT_TRUE(picked.observations[0].equal(torch::full({size}, 100.0f)));

@@ -92,6 +92,12 @@ TEST(TrainerConfig, RefusesBadValuesNamingThem) {
   c.algo = "hairl";
   EXPECT_NE(refusal(c).find("learns its own reward from demos"),
             std::string::npos);
+  c = TrainerConfig();
+  c.reward_potential = true;
+  EXPECT_NE(refusal(c).find("reward_potential is for algo ppo or option_ppo"),
+            std::string::npos);
+  c.algo = "option_ppo";
+  EXPECT_EQ(refusal(c), "");
   // The shaped f is AIRL's alone.
   c = TrainerConfig();
   c.discriminator.shaped = true;
