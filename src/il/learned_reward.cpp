@@ -47,16 +47,22 @@ void LearnedReward::check_compatible(const std::string& name,
   }
 }
 
+torch::Tensor LearnedReward::f_of(const torch::Tensor& normalized,
+                                  const torch::Tensor& prev_options,
+                                  const torch::Tensor& options,
+                                  const torch::Tensor& executed) const {
+  torch::NoGradGuard no_grad;
+  Discriminator discriminator = checkpoint_.discriminator;  // shares it
+  return discriminator->forward(normalized, prev_options, options, executed);
+}
+
 torch::Tensor LearnedReward::step_rewards(const torch::Tensor& raw_observations,
                                           const torch::Tensor& prev_options,
                                           const torch::Tensor& options,
                                           const torch::Tensor& executed) const {
-  torch::NoGradGuard no_grad;
-  Discriminator discriminator = checkpoint_.discriminator;  // shares it
-  const torch::Tensor f =
-      discriminator->forward(checkpoint_.normalizer.normalize(raw_observations),
-                             prev_options, options, executed);
-  return reward_of_f(checkpoint_.form, f);
+  return reward_of_f(checkpoint_.form,
+                     f_of(checkpoint_.normalizer.normalize(raw_observations),
+                          prev_options, options, executed));
 }
 
 torch::Tensor LearnedReward::absorbing_reward() const {
@@ -68,25 +74,20 @@ torch::Tensor LearnedReward::absorbing_reward() const {
 torch::Tensor LearnedReward::rewards(const Rollout& rollout,
                                      const torch::Tensor& executed,
                                      double gamma) const {
-  torch::Tensor steps;
+  const ObservationNormalizer& normalizer = checkpoint_.normalizer;
+  const torch::Tensor normalized =
+      normalizer.normalize(rollout.raw_observations);
+  torch::Tensor f =
+      f_of(normalized, rollout.prev_options, rollout.options, executed);
   if (with_potential_) {
     torch::NoGradGuard no_grad;
     Discriminator discriminator = checkpoint_.discriminator;  // shares it
-    const ObservationNormalizer& normalizer = checkpoint_.normalizer;
-    const torch::Tensor normalized =
-        normalizer.normalize(rollout.raw_observations);
     const Successors next = raw_rollout_successors(rollout);
-    const torch::Tensor f =
-        discriminator->forward(normalized, rollout.prev_options,
-                               rollout.options, executed) +
-        discriminator->shaping(normalized,
-                               normalizer.normalize(next.observations),
-                               next.ended, gamma);
-    steps = reward_of_f(checkpoint_.form, f);
-  } else {
-    steps = step_rewards(rollout.raw_observations, rollout.prev_options,
-                         rollout.options, executed);
+    f = f + discriminator->shaping(normalized,
+                                   normalizer.normalize(next.observations),
+                                   next.ended, gamma);
   }
+  const torch::Tensor steps = reward_of_f(checkpoint_.form, f);
   if (!checkpoint_.absorbing) return steps;
   return with_absorbing(steps, rollout.terminated, gamma, absorbing_reward());
 }

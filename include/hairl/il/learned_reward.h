@@ -53,6 +53,12 @@ class LearnedReward {
                         double gamma) const;
 
  private:
+  // f (g, when shaped) of normalised observations, without gradients.
+  torch::Tensor f_of(const torch::Tensor& normalized,
+                     const torch::Tensor& prev_options,
+                     const torch::Tensor& options,
+                     const torch::Tensor& executed) const;
+
   RewardCheckpoint checkpoint_;
   bool with_potential_;
 };
